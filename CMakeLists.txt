@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(optbench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the numbers this project reports are optimised-build numbers.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(OPTBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OPTBENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OPTBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(OPTBENCH_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.70 REQUIRED)
+
+# Warnings on for our own targets only (not for third-party headers).
+add_library(optbench_warnings INTERFACE)
+target_compile_options(optbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${OPTBENCH_WERROR}>:-Werror>)
+if(OPTBENCH_SANITIZE)
+  target_compile_options(optbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  target_link_options(optbench_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Version string recorded in every result file: project version + git commit.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE OPTBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT OPTBENCH_GIT_COMMIT)
+  set(OPTBENCH_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(optimizers)
+add_subdirectory(problems)
+add_subdirectory(harness)
+
+if(OPTBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(OPTBENCH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,173 @@
+#include "core/evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace optbench {
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::budget: return "budget";
+    case StopReason::iterations: return "iterations";
+    case StopReason::target: return "target";
+    case StopReason::observer: return "observer";
+  }
+  return "unknown";
+}
+
+Evaluator::Evaluator(const Problem& problem, Termination termination,
+                     std::span<Observer* const> observers, EvaluatorOptions options)
+    : problem_(problem),
+      bounds_(problem.bounds()),
+      termination_(termination),
+      observers_(observers),
+      options_(options),
+      best_value_(std::numeric_limits<double>::infinity()) {}
+
+// A failure inside a parallel chunk is recorded per candidate: the value slot
+// gets NaN and the message is kept (first by candidate index, so the recorded
+// text does not depend on thread timing).
+struct FailureNote {
+  std::mutex mutex;
+  Eigen::Index index = std::numeric_limits<Eigen::Index>::max();
+  std::string message;
+  void note(Eigen::Index i, std::string text) {
+    std::lock_guard lock(mutex);
+    if (i < index) {
+      index = i;
+      message = std::move(text);
+    }
+  }
+};
+
+void Evaluator::evaluate_range(const Population& candidates, Eigen::Index first,
+                               Eigen::Index count, Eigen::VectorXd& values,
+                               FailureNote& failures) const {
+  try {
+    problem_.evaluate_batch(candidates, first, count, values);
+  } catch (...) {
+    // The batch path failed somewhere: redo point by point so that only the
+    // failing candidates are penalised.
+    for (Eigen::Index i = first; i < first + count; ++i) {
+      try {
+        values(i) = problem_.evaluate(candidates.col(i));
+      } catch (const std::exception& e) {
+        values(i) = std::numeric_limits<double>::quiet_NaN();
+        failures.note(i, std::string("exception: ") + e.what());
+      } catch (...) {
+        values(i) = std::numeric_limits<double>::quiet_NaN();
+        failures.note(i, "exception of unknown type");
+      }
+    }
+  }
+}
+
+Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& values) {
+  const Eigen::Index requested = candidates.cols();
+  values.resize(requested);
+  const Eigen::Index n = static_cast<Eigen::Index>(
+      std::clamp<std::int64_t>(remaining(), 0, static_cast<std::int64_t>(requested)));
+  if (observer_stop_) return 0;
+  using Clock = std::chrono::steady_clock;
+  FailureNote failures;
+  if (n > 0) {
+    const bool go_parallel = options_.parallel && seconds_per_evaluation_ > 0.0 && n > 1;
+    const auto start = Clock::now();
+    if (go_parallel) {
+      const auto grain = static_cast<std::size_t>(std::clamp<double>(
+          std::ceil(options_.target_chunk_seconds / seconds_per_evaluation_), 1.0,
+          static_cast<double>(n)));
+      std::atomic<std::int64_t> busy_ns{0};
+      tbb::parallel_for(
+          tbb::blocked_range<Eigen::Index>(0, n, grain),
+          [&](const tbb::blocked_range<Eigen::Index>& r) {
+            const auto t0 = Clock::now();
+            evaluate_range(candidates, r.begin(), r.end() - r.begin(), values, failures);
+            busy_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0)
+                           .count();
+          },
+          tbb::simple_partitioner());
+      const double measured = static_cast<double>(busy_ns.load()) * 1e-9 / static_cast<double>(n);
+      seconds_per_evaluation_ = 0.5 * seconds_per_evaluation_ + 0.5 * measured;
+    } else {
+      evaluate_range(candidates, 0, n, values, failures);
+      const double measured =
+          std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(n);
+      seconds_per_evaluation_ =
+          seconds_per_evaluation_ < 0.0 ? measured : 0.5 * seconds_per_evaluation_ + 0.5 * measured;
+    }
+  }
+  // Bookkeeping and observers run in candidate order on this thread.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double v = values(i);
+    if (!std::isfinite(v)) {
+      ++failures_;
+      if (first_failure_.empty())
+        first_failure_ = failures.index == i ? failures.message
+                         : std::isnan(v)     ? "evaluation returned NaN"
+                                             : "evaluation returned an infinite value";
+      v = problem_.failure_value();
+      values(i) = v;
+    }
+    ++used_;
+    if (v < best_value_ || best_x_.size() == 0) {
+      best_value_ = v;
+      best_x_ = candidates.col(i);
+    }
+    for (Observer* o : observers_) {
+      o->on_evaluation(used_, candidates.col(i), v, best_value_);
+      observer_stop_ = observer_stop_ || o->wants_stop();
+    }
+  }
+  for (Eigen::Index i = n; i < requested; ++i)
+    values(i) = std::numeric_limits<double>::infinity();
+  return n;
+}
+
+double Evaluator::evaluate_one(const VectorRef& x) {
+  Population one = x;
+  Eigen::VectorXd value;
+  evaluate(one, value);
+  return value(0);
+}
+
+void Evaluator::end_iteration() {
+  ++iterations_;
+  for (Observer* o : observers_) o->on_iteration(iterations_, used_, best_value_);
+}
+
+bool Evaluator::should_stop() const {
+  if (used_ >= termination_.max_evaluations) return true;
+  if (termination_.max_iterations && iterations_ >= *termination_.max_iterations) return true;
+  if (termination_.target && best_value_ <= *termination_.target) return true;
+  return observer_stop_;
+}
+
+RunResult Evaluator::finish() {
+  RunResult r;
+  r.best_x = best_x_;
+  r.best_value = best_value_;
+  r.evaluations = used_;
+  r.iterations = iterations_;
+  r.failed_evaluations = failures_;
+  r.first_failure = first_failure_;
+  if (termination_.target && best_value_ <= *termination_.target)
+    r.stop_reason = StopReason::target;
+  else if (used_ >= termination_.max_evaluations)
+    r.stop_reason = StopReason::budget;
+  else if (termination_.max_iterations && iterations_ >= *termination_.max_iterations)
+    r.stop_reason = StopReason::iterations;
+  else
+    r.stop_reason = StopReason::observer;
+  for (Observer* o : observers_) o->on_finish(r);
+  return r;
+}
+
+}  // namespace optbench

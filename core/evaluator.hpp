@@ -1,0 +1,73 @@
+#pragma once
+// The evaluator: the only way an optimiser gets function values. It evaluates
+// a whole population (one candidate per column) in parallel with
+// tbb::parallel_for, counts evaluations against the budget (a batch that would
+// overshoot is cut exactly), replaces failed evaluations by the problem's
+// penalty, tracks the best-so-far and tells the observers, in order.
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "core/observer.hpp"
+#include "core/problem.hpp"
+#include "core/termination.hpp"
+
+namespace optbench {
+
+struct FailureNote;
+
+struct EvaluatorOptions {
+  bool parallel = true;
+  // Chunks handed to one task aim at this much work, so a cheap batch runs on
+  // the calling thread and an expensive one spreads across the pool.
+  double target_chunk_seconds = 50e-6;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const Problem& problem, Termination termination, std::span<Observer* const> observers,
+            EvaluatorOptions options = {});
+
+  // Evaluates columns of `candidates` into `values` (resized to cols). When the
+  // budget allows only n < cols more evaluations, only the first n columns are
+  // evaluated and the rest get +infinity; should_stop() is then true.
+  // Returns the number evaluated.
+  Eigen::Index evaluate(const Population& candidates, Eigen::VectorXd& values);
+  // Convenience for a single candidate; returns +infinity if the budget is spent.
+  double evaluate_one(const VectorRef& x);
+
+  // Optimisers call this once per generation/cycle.
+  void end_iteration();
+
+  [[nodiscard]] bool should_stop() const;
+  [[nodiscard]] std::int64_t remaining() const { return termination_.max_evaluations - used_; }
+  [[nodiscard]] std::int64_t evaluations() const { return used_; }
+  [[nodiscard]] std::int64_t iterations() const { return iterations_; }
+  [[nodiscard]] double best_value() const { return best_value_; }
+  [[nodiscard]] const Vector& best_x() const { return best_x_; }
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+  [[nodiscard]] const Bounds& bounds() const { return bounds_; }
+
+  // Final record; call once the optimiser has returned.
+  RunResult finish();
+
+ private:
+  void evaluate_range(const Population& candidates, Eigen::Index first, Eigen::Index count,
+                      Eigen::VectorXd& values, FailureNote& failures) const;
+
+  const Problem& problem_;
+  Bounds bounds_;
+  Termination termination_;
+  std::span<Observer* const> observers_;
+  EvaluatorOptions options_;
+  std::int64_t used_ = 0;
+  std::int64_t iterations_ = 0;
+  std::int64_t failures_ = 0;
+  std::string first_failure_;
+  double best_value_;
+  Vector best_x_;
+  double seconds_per_evaluation_ = -1.0;  // running estimate; < 0 until measured
+  bool observer_stop_ = false;
+};
+
+}  // namespace optbench

@@ -1,0 +1,19 @@
+#include "core/optimizer.hpp"
+
+#include "core/errors.hpp"
+
+namespace optbench {
+
+RunResult optimize(const Optimizer& optimizer, const Problem& problem,
+                   const Termination& termination, std::uint64_t seed,
+                   std::span<Observer* const> observers, EvaluatorOptions options) {
+  if (termination.max_evaluations <= 0)
+    throw ConfigError("budget: max_evaluations must be positive, got " +
+                      std::to_string(termination.max_evaluations));
+  Evaluator evaluator(problem, termination, observers, options);
+  Rng rng(seed);
+  optimizer.run(evaluator, rng);
+  return evaluator.finish();
+}
+
+}  // namespace optbench

@@ -1,0 +1,58 @@
+#pragma once
+// Declared, validated algorithm parameters. Each optimiser lists its
+// parameters once (name, kind, default, range, meaning); the same list drives
+// JSON validation, `optbench list` and the record written into result files.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace optbench {
+
+struct ParameterSpec {
+  enum class Kind { integer, real, choice, text };
+  std::string name;
+  Kind kind = Kind::real;
+  double default_value = 0.0;      // integer / real
+  double min_value = 0.0;          // inclusive
+  double max_value = 0.0;          // inclusive
+  std::vector<std::string> choices;  // choice: the first is the default; text: {default}
+  std::string description;
+
+  static ParameterSpec integer(std::string name, long def, long lo, long hi, std::string what);
+  static ParameterSpec real(std::string name, double def, double lo, double hi, std::string what);
+  static ParameterSpec choice(std::string name, std::vector<std::string> options, std::string what);
+  // Free text (e.g. a file path); `def` may be empty.
+  static ParameterSpec text(std::string name, std::string def, std::string what);
+};
+
+// Values after validation: every declared parameter has a value; `given`
+// tells which were set explicitly (presets fill in only the others).
+class Parameters {
+ public:
+  [[nodiscard]] double real(const std::string& name) const;
+  [[nodiscard]] long integer(const std::string& name) const;
+  [[nodiscard]] const std::string& choice(const std::string& name) const;
+  [[nodiscard]] const std::string& text(const std::string& name) const { return choice(name); }
+  [[nodiscard]] bool given(const std::string& name) const;
+  void set_real(const std::string& name, double value);
+
+  // Validates `given` against `specs`: rejects non-objects, unknown keys, wrong
+  // types, non-finite numbers and out-of-range values with a ConfigError whose
+  // message names `owner`, the field and the value.
+  static Parameters parse(const std::string& owner, const std::vector<ParameterSpec>& specs,
+                          const nlohmann::json& given);
+
+ private:
+  std::map<std::string, double> numbers_;
+  std::map<std::string, std::string> choices_;
+  std::map<std::string, bool> given_;
+};
+
+// Human-readable one-line-per-parameter description, for `optbench list`.
+std::string describe(const std::vector<ParameterSpec>& specs);
+// Specs as JSON (name, kind, default, range, description).
+nlohmann::json specs_to_json(const std::vector<ParameterSpec>& specs);
+
+}  // namespace optbench

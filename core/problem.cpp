@@ -1,0 +1,10 @@
+#include "core/problem.hpp"
+
+namespace optbench {
+
+void Problem::evaluate_batch(const Population& xs, Eigen::Index first, Eigen::Index count,
+                             Eigen::Ref<Eigen::VectorXd> values) const {
+  for (Eigen::Index i = first; i < first + count; ++i) values(i) = evaluate(xs.col(i));
+}
+
+}  // namespace optbench

@@ -1,0 +1,36 @@
+#include "harness/version.hpp"
+
+#include <nlohmann/json.hpp>
+
+#ifndef OPTBENCH_VERSION
+#define OPTBENCH_VERSION "unknown"
+#endif
+#ifndef OPTBENCH_GIT_COMMIT
+#define OPTBENCH_GIT_COMMIT "unknown"
+#endif
+#ifndef OPTBENCH_BUILD_TYPE
+#define OPTBENCH_BUILD_TYPE "unknown"
+#endif
+
+namespace optbench {
+
+std::string version_string() {
+  return std::string(OPTBENCH_VERSION) + "+" + OPTBENCH_GIT_COMMIT;
+}
+
+nlohmann::json build_info() {
+  std::string compiler;
+#if defined(__clang__)
+  compiler = "clang " __clang_version__;
+#elif defined(__GNUC__)
+  compiler = "gcc " __VERSION__;
+#else
+  compiler = "unknown";
+#endif
+  return {{"version", OPTBENCH_VERSION},
+          {"git_commit", OPTBENCH_GIT_COMMIT},
+          {"compiler", compiler},
+          {"build_type", OPTBENCH_BUILD_TYPE}};
+}
+
+}  // namespace optbench

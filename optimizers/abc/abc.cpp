@@ -1,0 +1,136 @@
+#include "optimizers/abc/abc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/common.hpp"
+
+namespace optbench {
+
+std::vector<ParameterSpec> AbcOptimizer::parameter_specs() {
+  return {
+      ParameterSpec::choice("preset", {"karaboga", "paper"},
+                            "karaboga: colony 40, limit SN*D; paper: colony 20, limit 5"),
+      ParameterSpec::integer("colony", 40, 4, 100000,
+                             "employed + onlooker bees (even); food sources SN = colony/2"),
+      ParameterSpec::integer("limit", 0, 0, 100000000,
+                             "failed trials before a source is abandoned; 0 means SN*D"),
+  };
+}
+
+AbcOptimizer::AbcOptimizer(const nlohmann::json& parameters) {
+  const auto p = Parameters::parse("abc", parameter_specs(), parameters);
+  preset_ = p.choice("preset");
+  const bool paper = preset_ == "paper";
+  colony_ = p.given("colony") ? p.integer("colony") : (paper ? 20 : 40);
+  limit_ = p.given("limit") ? p.integer("limit") : (paper ? 5 : 0);
+  if (colony_ % 2 != 0)
+    throw ConfigError("abc.colony = " + std::to_string(colony_) +
+                      " must be even (employed + onlooker bees)");
+}
+
+nlohmann::json AbcOptimizer::parameters() const {
+  return {{"preset", preset_}, {"colony", colony_}, {"limit", limit_}};
+}
+
+RegistryEntry<Optimizer> AbcOptimizer::registry_entry() {
+  return {"abc", "Artificial Bee Colony (Karaboga 2005; Karaboga & Basturk 2007)",
+          parameter_specs(),
+          [](const nlohmann::json& j) { return std::make_unique<AbcOptimizer>(j); }};
+}
+
+namespace {
+
+double abc_fitness(double f) { return f >= 0.0 ? 1.0 / (1.0 + f) : 1.0 + std::fabs(f); }
+
+// Writes into column `slot` of `out` a neighbour of source i: one dimension
+// moved towards or away from a random other source k.
+void neighbour(const Population& sources, Eigen::Index i, const Bounds& bounds, Rng& rng,
+               Population& out, Eigen::Index slot) {
+  const Eigen::Index sn = sources.cols();
+  const Eigen::Index d = sources.rows();
+  const Eigen::Index j = rng.index(d);
+  Eigen::Index k = rng.index(sn - 1);
+  if (k >= i) ++k;  // uniform over k != i
+  const double phi = rng.uniform(-1.0, 1.0);
+  out.col(slot) = sources.col(i);
+  const double v = sources(j, i) + phi * (sources(j, i) - sources(j, k));
+  out(j, slot) = std::clamp(v, bounds.lower(j), bounds.upper(j));
+}
+
+}  // namespace
+
+void AbcOptimizer::run(Evaluator& evaluator, Rng& rng) const {
+  const Bounds& bounds = evaluator.bounds();
+  const Eigen::Index d = bounds.dimension();
+  const Eigen::Index sn = colony_ / 2;
+  const long limit = limit_ > 0 ? limit_ : static_cast<long>(sn * d);
+
+  Population sources(d, sn);
+  for (Eigen::Index i = 0; i < sn; ++i) sample_uniform(bounds, rng, sources.col(i));
+  Eigen::VectorXd values;
+  evaluator.evaluate(sources, values);
+  std::vector<long> trials(static_cast<std::size_t>(sn), 0);
+
+  Population trial_points(d, sn);
+  Eigen::VectorXd trial_values;
+  std::vector<Eigen::Index> chosen(static_cast<std::size_t>(sn));
+  Eigen::VectorXd cumulative(sn);
+
+  auto greedy = [&](Eigen::Index source, Eigen::Index slot) {
+    const auto s = static_cast<std::size_t>(source);
+    if (trial_values(slot) < values(source)) {
+      sources.col(source) = trial_points.col(slot);
+      values(source) = trial_values(slot);
+      trials[s] = 0;
+    } else {
+      ++trials[s];
+    }
+  };
+
+  while (!evaluator.should_stop()) {
+    // Employed bees: one neighbour per source.
+    for (Eigen::Index i = 0; i < sn; ++i) neighbour(sources, i, bounds, rng, trial_points, i);
+    evaluator.evaluate(trial_points, trial_values);
+    if (evaluator.should_stop()) break;
+    for (Eigen::Index i = 0; i < sn; ++i) greedy(i, i);
+
+    // Onlooker bees: roulette on fitness.
+    double total = 0.0;
+    for (Eigen::Index i = 0; i < sn; ++i) {
+      total += abc_fitness(values(i));
+      cumulative(i) = total;
+    }
+    for (Eigen::Index b = 0; b < sn; ++b) {
+      const double r = rng.uniform() * total;
+      const double* first = cumulative.data();
+      Eigen::Index i = std::upper_bound(first, first + sn, r) - first;
+      i = std::min(i, sn - 1);
+      chosen[static_cast<std::size_t>(b)] = i;
+      neighbour(sources, i, bounds, rng, trial_points, b);
+    }
+    evaluator.evaluate(trial_points, trial_values);
+    if (evaluator.should_stop()) break;
+    for (Eigen::Index b = 0; b < sn; ++b) greedy(chosen[static_cast<std::size_t>(b)], b);
+
+    // Scout: at most one source per cycle, the most exhausted one (Karaboga 2005).
+    const auto worst = std::max_element(trials.begin(), trials.end());
+    if (*worst > limit) {
+      const auto i = static_cast<Eigen::Index>(worst - trials.begin());
+      Population scout(d, 1);
+      sample_uniform(bounds, rng, scout.col(0));
+      Eigen::VectorXd scout_value;
+      evaluator.evaluate(scout, scout_value);
+      if (!evaluator.should_stop() || std::isfinite(scout_value(0))) {
+        sources.col(i) = scout.col(0);
+        values(i) = scout_value(0);
+        *worst = 0;
+      }
+    }
+    evaluator.end_iteration();
+  }
+}
+
+}  // namespace optbench

@@ -1,0 +1,165 @@
+#include "optimizers/ga/ga.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/common.hpp"
+
+namespace optbench {
+
+std::vector<ParameterSpec> GaOptimizer::parameter_specs() {
+  return {
+      ParameterSpec::integer("population", 20, 4, 100000, "individuals per generation"),
+      ParameterSpec::real("crossover", 0.8, 0.0, 1.0, "probability that a pair undergoes SBX"),
+      ParameterSpec::real("mutation", 0.2, 0.0, 1.0, "per-gene polynomial mutation probability"),
+      ParameterSpec::real("eta_c", 15.0, 0.0, 1000.0, "SBX distribution index"),
+      ParameterSpec::real("eta_m", 20.0, 0.0, 1000.0, "polynomial mutation distribution index"),
+      ParameterSpec::integer("elites", 1, 0, 100000, "best individuals copied unchanged"),
+      ParameterSpec::integer("tournament", 2, 1, 100000, "tournament size"),
+  };
+}
+
+GaOptimizer::GaOptimizer(const nlohmann::json& parameters) {
+  const auto p = Parameters::parse("ga", parameter_specs(), parameters);
+  population_ = p.integer("population");
+  crossover_ = p.real("crossover");
+  mutation_ = p.real("mutation");
+  eta_c_ = p.real("eta_c");
+  eta_m_ = p.real("eta_m");
+  elites_ = p.integer("elites");
+  tournament_ = p.integer("tournament");
+  if (elites_ >= population_)
+    throw ConfigError("ga.elites = " + std::to_string(elites_) +
+                      " must be smaller than ga.population = " + std::to_string(population_));
+  if (tournament_ > population_)
+    throw ConfigError("ga.tournament = " + std::to_string(tournament_) +
+                      " must not exceed ga.population = " + std::to_string(population_));
+}
+
+nlohmann::json GaOptimizer::parameters() const {
+  return {{"population", population_}, {"crossover", crossover_}, {"mutation", mutation_},
+          {"eta_c", eta_c_},           {"eta_m", eta_m_},         {"elites", elites_},
+          {"tournament", tournament_}};
+}
+
+RegistryEntry<Optimizer> GaOptimizer::registry_entry() {
+  return {"ga", "Real-coded GA: tournament, SBX, polynomial mutation, elitism (Deb & Agrawal 1995)",
+          parameter_specs(),
+          [](const nlohmann::json& j) { return std::make_unique<GaOptimizer>(j); }};
+}
+
+namespace {
+
+// SBX on one variable pair, bounded form (Deb & Agrawal 1995; the bounded
+// spread factor as in Deb's NSGA-II reference code, 2002).
+void sbx_gene(double& a, double& b, double lo, double hi, double eta, Rng& rng) {
+  if (std::fabs(a - b) < 1e-14 || hi <= lo) return;
+  const double y1 = std::min(a, b), y2 = std::max(a, b);
+  const double u = rng.uniform();
+  auto spread = [&](double beta) {
+    const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
+    return u <= 1.0 / alpha ? std::pow(u * alpha, 1.0 / (eta + 1.0))
+                            : std::pow(1.0 / (2.0 - u * alpha), 1.0 / (eta + 1.0));
+  };
+  const double beta_lo = 1.0 + 2.0 * (y1 - lo) / (y2 - y1);
+  const double beta_hi = 1.0 + 2.0 * (hi - y2) / (y2 - y1);
+  double c1 = 0.5 * ((y1 + y2) - spread(beta_lo) * (y2 - y1));
+  double c2 = 0.5 * ((y1 + y2) + spread(beta_hi) * (y2 - y1));
+  c1 = std::clamp(c1, lo, hi);
+  c2 = std::clamp(c2, lo, hi);
+  if (rng.uniform() < 0.5) std::swap(c1, c2);
+  a = c1;
+  b = c2;
+}
+
+// Polynomial mutation, bounded form (Deb & Goyal 1996; Deb 2001, sec. 4.2.2).
+double polynomial_mutation(double y, double lo, double hi, double eta, Rng& rng) {
+  if (hi <= lo) return y;
+  const double d1 = (y - lo) / (hi - lo), d2 = (hi - y) / (hi - lo);
+  const double u = rng.uniform();
+  const double power = 1.0 / (eta + 1.0);
+  double dq;
+  if (u < 0.5) {
+    const double v = 2.0 * u + (1.0 - 2.0 * u) * std::pow(1.0 - d1, eta + 1.0);
+    dq = std::pow(v, power) - 1.0;
+  } else {
+    const double v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(1.0 - d2, eta + 1.0);
+    dq = 1.0 - std::pow(v, power);
+  }
+  return std::clamp(y + dq * (hi - lo), lo, hi);
+}
+
+}  // namespace
+
+void GaOptimizer::run(Evaluator& evaluator, Rng& rng) const {
+  const Bounds& bounds = evaluator.bounds();
+  const Eigen::Index d = bounds.dimension();
+  const Eigen::Index n = population_;
+  const Eigen::Index elites = elites_;
+  const Eigen::Index children = n - elites;
+
+  Population pop(d, n);
+  for (Eigen::Index i = 0; i < n; ++i) sample_uniform(bounds, rng, pop.col(i));
+  Eigen::VectorXd values;
+  evaluator.evaluate(pop, values);
+
+  Population offspring(d, children);
+  Eigen::VectorXd offspring_values;
+  Population next(d, n);
+  Eigen::VectorXd next_values(n);
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  Eigen::VectorXd partner(d);
+
+  auto tournament = [&]() {
+    Eigen::Index best = rng.index(n);
+    for (long t = 1; t < tournament_; ++t) {
+      const Eigen::Index c = rng.index(n);
+      if (values(c) < values(best)) best = c;
+    }
+    return best;
+  };
+
+  while (!evaluator.should_stop()) {
+    for (Eigen::Index c = 0; c < children; c += 2) {
+      const Eigen::Index p1 = tournament(), p2 = tournament();
+      auto a = offspring.col(c);
+      a = pop.col(p1);
+      Eigen::VectorXd& b = partner;
+      b = pop.col(p2);
+      if (rng.uniform() < crossover_) {
+        for (Eigen::Index j = 0; j < d; ++j)
+          if (rng.uniform() < 0.5) sbx_gene(a(j), b(j), bounds.lower(j), bounds.upper(j), eta_c_, rng);
+      }
+      if (c + 1 < children) offspring.col(c + 1) = b;
+    }
+    for (Eigen::Index c = 0; c < children; ++c)
+      for (Eigen::Index j = 0; j < d; ++j)
+        if (rng.uniform() < mutation_)
+          offspring(j, c) =
+              polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j), eta_m_, rng);
+
+    evaluator.evaluate(offspring, offspring_values);
+    if (evaluator.should_stop()) break;
+
+    // Elites by value (ties broken by index, so the order is deterministic).
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + elites, order.end(),
+                      [&](Eigen::Index x, Eigen::Index y) {
+                        return values(x) < values(y) || (values(x) == values(y) && x < y);
+                      });
+    for (Eigen::Index e = 0; e < elites; ++e) {
+      next.col(e) = pop.col(order[static_cast<std::size_t>(e)]);
+      next_values(e) = values(order[static_cast<std::size_t>(e)]);
+    }
+    next.rightCols(children) = offspring;
+    next_values.tail(children) = offspring_values;
+    pop.swap(next);
+    values.swap(next_values);
+    evaluator.end_iteration();
+  }
+}
+
+}  // namespace optbench

@@ -1,0 +1,45 @@
+#pragma once
+// Real-coded genetic algorithm.
+//
+// Selection: binary tournament (Goldberg & Deb, "A comparative analysis of
+// selection schemes used in genetic algorithms", FOGA 1991).
+// Crossover: simulated binary crossover, SBX (Deb & Agrawal, "Simulated binary
+// crossover for continuous search space", Complex Systems 9:115-148, 1995),
+// applied to a pair with probability `crossover` (default 0.8), each variable
+// swapped/spread with probability 0.5, distribution index eta_c (default 15).
+// Mutation: polynomial mutation (Deb & Goyal, "A combined genetic adaptive
+// search (GeneAS)", Computer Science and Informatics 26(4), 1996), each gene
+// mutated with probability `mutation` (default 0.2, the paper's value),
+// distribution index eta_m (default 20). Both operators stay inside the box.
+// Elitism: the `elites` best (default 1) pass unchanged and are not re-evaluated.
+//
+// One generation = population - elites new children, evaluated as one batch.
+// Paper preset (Ma, Wu & Ding 2017): population 20, crossover 0.8, mutation 0.2
+// (the defaults).
+#include "core/optimizer.hpp"
+#include "core/parameters.hpp"
+#include "core/registry.hpp"
+
+namespace optbench {
+
+class GaOptimizer final : public Optimizer {
+ public:
+  explicit GaOptimizer(const nlohmann::json& parameters);
+  static std::vector<ParameterSpec> parameter_specs();
+  static RegistryEntry<Optimizer> registry_entry();
+
+  [[nodiscard]] std::string name() const override { return "ga"; }
+  [[nodiscard]] nlohmann::json parameters() const override;
+  void run(Evaluator& evaluator, Rng& rng) const override;
+
+ private:
+  long population_;
+  double crossover_;
+  double mutation_;
+  double eta_c_;
+  double eta_m_;
+  long elites_;
+  long tournament_;
+};
+
+}  // namespace optbench

@@ -1,0 +1,94 @@
+#include "optimizers/pso/pso.hpp"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/common.hpp"
+
+namespace optbench {
+
+std::vector<ParameterSpec> PsoOptimizer::parameter_specs() {
+  return {
+      ParameterSpec::integer("swarm", 20, 2, 100000, "particles"),
+      ParameterSpec::real("chi", 0.7298, 0.0, 1.0, "constriction coefficient"),
+      ParameterSpec::real("c1", 1.49618, 0.0, 10.0, "cognitive acceleration"),
+      ParameterSpec::real("c2", 1.49618, 0.0, 10.0, "social acceleration"),
+      ParameterSpec::real("vmax", 0.5, 1e-6, 10.0, "velocity clamp as a fraction of the box width"),
+  };
+}
+
+PsoOptimizer::PsoOptimizer(const nlohmann::json& parameters) {
+  const auto p = Parameters::parse("pso", parameter_specs(), parameters);
+  swarm_ = p.integer("swarm");
+  chi_ = p.real("chi");
+  c1_ = p.real("c1");
+  c2_ = p.real("c2");
+  vmax_ = p.real("vmax");
+}
+
+nlohmann::json PsoOptimizer::parameters() const {
+  return {{"swarm", swarm_}, {"chi", chi_}, {"c1", c1_}, {"c2", c2_}, {"vmax", vmax_}};
+}
+
+RegistryEntry<Optimizer> PsoOptimizer::registry_entry() {
+  return {"pso", "Global-best PSO with constriction (Clerc & Kennedy 2002)", parameter_specs(),
+          [](const nlohmann::json& j) { return std::make_unique<PsoOptimizer>(j); }};
+}
+
+void PsoOptimizer::run(Evaluator& evaluator, Rng& rng) const {
+  const Bounds& bounds = evaluator.bounds();
+  const Eigen::Index d = bounds.dimension();
+  const Eigen::Index n = swarm_;
+  const Eigen::VectorXd vlimit = vmax_ * (bounds.upper - bounds.lower);
+
+  Population x(d, n), v(d, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    sample_uniform(bounds, rng, x.col(i));
+    // Initial velocity: half the difference to another uniform point
+    // (Clerc's "half-diff" initialisation, SPSO 2007 description), clamped.
+    for (Eigen::Index j = 0; j < d; ++j)
+      v(j, i) = std::clamp(0.5 * (rng.uniform(bounds.lower(j), bounds.upper(j)) - x(j, i)),
+                           -vlimit(j), vlimit(j));
+  }
+  Eigen::VectorXd values;
+  evaluator.evaluate(x, values);
+  Population personal = x;
+  Eigen::VectorXd personal_values = values;
+  Eigen::Index global = 0;
+  for (Eigen::Index i = 1; i < n; ++i)
+    if (personal_values(i) < personal_values(global)) global = i;
+
+  while (!evaluator.should_stop()) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < d; ++j) {
+        const double r1 = rng.uniform(), r2 = rng.uniform();
+        double vel = chi_ * (v(j, i) + c1_ * r1 * (personal(j, i) - x(j, i)) +
+                             c2_ * r2 * (personal(j, global) - x(j, i)));
+        vel = std::clamp(vel, -vlimit(j), vlimit(j));
+        double pos = x(j, i) + vel;
+        if (pos < bounds.lower(j)) {
+          pos = bounds.lower(j);
+          vel = 0.0;
+        } else if (pos > bounds.upper(j)) {
+          pos = bounds.upper(j);
+          vel = 0.0;
+        }
+        x(j, i) = pos;
+        v(j, i) = vel;
+      }
+    }
+    evaluator.evaluate(x, values);
+    if (evaluator.should_stop()) break;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (values(i) < personal_values(i)) {
+        personal.col(i) = x.col(i);
+        personal_values(i) = values(i);
+        if (values(i) < personal_values(global)) global = i;
+      }
+    }
+    evaluator.end_iteration();
+  }
+}
+
+}  // namespace optbench

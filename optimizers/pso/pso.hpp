@@ -1,0 +1,39 @@
+#pragma once
+// Particle Swarm Optimisation, global-best topology with Clerc-Kennedy
+// constriction (Kennedy & Eberhart, "Particle swarm optimization", ICNN 1995;
+// Clerc & Kennedy, "The particle swarm - explosion, stability, and convergence
+// in a multidimensional complex space", IEEE TEC 6(1):58-73, 2002).
+//
+// v <- chi (v + c1 r1 (p_i - x) + c2 r2 (g - x)), x <- x + v, with r1, r2 ~ U[0,1]
+// per component; chi = 0.7298, c1 = c2 = 1.49618 (the constriction values of
+// Clerc & Kennedy with phi = 4.1, as used by Eberhart & Shi, CEC 2000).
+// Velocity clamp: |v_j| <= vmax * (upper_j - lower_j), vmax = 0.5 by default.
+// Bounds: a component leaving the box is put on the bound and its velocity
+// set to zero ("absorbing walls", Robinson & Rahmat-Samii, IEEE TAP 52(2), 2004).
+// Synchronous: the swarm moves, is evaluated as one batch, then the personal
+// and global bests are updated. Default swarm size 20.
+#include "core/optimizer.hpp"
+#include "core/parameters.hpp"
+#include "core/registry.hpp"
+
+namespace optbench {
+
+class PsoOptimizer final : public Optimizer {
+ public:
+  explicit PsoOptimizer(const nlohmann::json& parameters);
+  static std::vector<ParameterSpec> parameter_specs();
+  static RegistryEntry<Optimizer> registry_entry();
+
+  [[nodiscard]] std::string name() const override { return "pso"; }
+  [[nodiscard]] nlohmann::json parameters() const override;
+  void run(Evaluator& evaluator, Rng& rng) const override;
+
+ private:
+  long swarm_;
+  double chi_;
+  double c1_;
+  double c2_;
+  double vmax_;
+};
+
+}  // namespace optbench

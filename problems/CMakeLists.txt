@@ -1,0 +1,9 @@
+# Layer 3: problems. Each sub-library may use core/ (and control/ for the
+# helicopter and system identification problems).
+add_library(optbench_classic STATIC classic/functions.cpp)
+target_link_libraries(optbench_classic PUBLIC optbench_core PRIVATE optbench_warnings)
+
+# Sub-folders add their own libraries here (one line each).
+
+add_library(optbench_problems STATIC registry.cpp)
+target_link_libraries(optbench_problems PUBLIC optbench_classic PRIVATE optbench_warnings)
