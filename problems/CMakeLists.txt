@@ -3,7 +3,11 @@
 add_library(optbench_classic STATIC classic/functions.cpp)
 target_link_libraries(optbench_classic PUBLIC optbench_core PRIVATE optbench_warnings)
 
+add_library(optbench_heli_model STATIC helicopter/model.cpp)
+target_link_libraries(optbench_heli_model PUBLIC optbench_core PRIVATE optbench_warnings)
+
 # Sub-folders add their own libraries here (one line each).
 
 add_library(optbench_problems STATIC registry.cpp)
-target_link_libraries(optbench_problems PUBLIC optbench_classic PRIVATE optbench_warnings)
+target_link_libraries(optbench_problems PUBLIC optbench_classic optbench_heli_model
+  PRIVATE optbench_warnings)

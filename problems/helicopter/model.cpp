@@ -1,0 +1,222 @@
+#include "problems/helicopter/model.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+
+namespace optbench::heli {
+
+namespace {
+int index_of(std::string_view parameter) {
+  for (std::size_t i = 0; i < parameter_names.size(); ++i)
+    if (parameter_names[i] == parameter) return static_cast<int>(i);
+  return -1;
+}
+std::string known_names() {
+  std::string out;
+  for (auto n : parameter_names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+}  // namespace
+
+double Model::get(std::string_view parameter) const {
+  const int i = index_of(parameter);
+  if (i < 0) throw ConfigError("unknown model parameter '" + std::string(parameter) + "'");
+  return values[static_cast<std::size_t>(i)];
+}
+
+void Model::set(std::string_view parameter, double value) {
+  const int i = index_of(parameter);
+  if (i < 0) throw ConfigError("unknown model parameter '" + std::string(parameter) + "'");
+  values[static_cast<std::size_t>(i)] = value;
+}
+
+Model::StateMatrix Model::a_matrix() const {
+  const auto g = gravity;
+  StateMatrix a = StateMatrix::Zero();
+  a(u, u) = get("X_u");
+  a(u, theta) = -g;
+  a(u, a_s) = -g;
+  a(v, v) = get("Y_v");
+  a(v, phi) = g;
+  a(v, b_s) = g;
+  a(w, w) = get("Z_w");
+  a(w, a_s) = get("Z_a");
+  a(w, b_s) = get("Z_b");
+  a(w, r) = get("Z_r");
+  a(theta, q) = 1.0;
+  a(phi, p) = 1.0;
+  // The paper's printed 1 in the q column of the q-dot and p-dot rows is read
+  // as a typesetting error (spec, section 1): those entries stay 0.
+  a(q, u) = get("M_u");
+  a(q, v) = get("M_v");
+  a(q, a_s) = get("M_a");
+  a(p, u) = get("L_u");
+  a(p, v) = get("L_v");
+  a(p, b_s) = get("L_b");
+  a(a_s, q) = -1.0;
+  a(a_s, a_s) = -1.0 / get("tau");
+  a(a_s, b_s) = get("A_b");
+  a(b_s, p) = -1.0;
+  a(b_s, a_s) = get("B_a");
+  a(b_s, b_s) = -1.0 / get("tau");
+  a(r, v) = get("N_v");
+  a(r, p) = get("N_p");
+  a(r, r) = get("N_r");
+  a(psi, r) = 1.0;
+  return a;
+}
+
+Model::InputMatrix Model::b_matrix() const {
+  InputMatrix b = InputMatrix::Zero();
+  b(w, col) = get("Z_col");
+  b(a_s, lat) = get("A_lat");
+  b(a_s, lon) = get("A_lon");
+  b(b_s, lat) = get("B_lat");
+  b(b_s, lon) = get("B_lon");
+  b(r, col) = get("N_col");
+  b(r, ped) = get("N_ped");
+  return b;
+}
+
+std::string_view parameter_unit(std::string_view parameter) {
+  // Stability derivatives in the spec's SI form; stick inputs are normalised.
+  static const std::pair<std::string_view, std::string_view> units[] = {
+      {"X_u", "1/s"},        {"Y_v", "1/s"},        {"Z_w", "1/s"},
+      {"Z_a", "m/(s^2 rad)"}, {"Z_b", "m/(s^2 rad)"}, {"Z_r", "m/(s rad)"},
+      {"M_u", "rad/(m s)"},  {"M_v", "rad/(m s)"},  {"M_a", "1/s^2"},
+      {"L_u", "rad/(m s)"},  {"L_v", "rad/(m s)"},  {"L_b", "1/s^2"},
+      {"tau", "s"},          {"A_b", "1/s"},        {"B_a", "1/s"},
+      {"N_v", "rad/(m s)"},  {"N_p", "1/s"},        {"N_r", "1/s"},
+      {"Z_col", "m/s^2 per stick unit"}, {"A_lat", "rad/s per stick unit"},
+      {"A_lon", "rad/s per stick unit"}, {"B_lat", "rad/s per stick unit"},
+      {"B_lon", "rad/s per stick unit"}, {"N_col", "rad/s^2 per stick unit"},
+      {"N_ped", "rad/s^2 per stick unit"}};
+  for (const auto& [name, unit] : units)
+    if (name == parameter) return unit;
+  return "";
+}
+
+Model mettler_r50() {
+  Model m;
+  m.name = "Yamaha R-50 hover (Mettler, Tischler & Kanade 2002), reduced to eq. (1)";
+  m.source =
+      "B. Mettler, M. B. Tischler, T. Kanade, 'System identification modeling of a "
+      "small-scale unmanned rotorcraft for flight control design', J. American Helicopter "
+      "Society 47(1), 2002; values from a re-typed copy of the source table, not the journal "
+      "page itself";
+  m.notes =
+      "Converted to SI (per ft/s -> per m/s: /0.3048; ft/s^2 -> m/s^2: *0.3048) and from "
+      "Mettler's tau*a_dot form to the paper's (A_b = Ab/tau, likewise B_a, A_lat, A_lon, "
+      "B_lat, B_lon); yaw-gyro and stabiliser-bar states dropped. Table as given in "
+      "optbench's helicopter-tuning-problem spec, section 1.";
+  const std::array<double, 25> values = {
+      -0.05046, -0.1539,   -0.6141,   -2.97119, -39.9898, 0.283555, -0.184088, -0.191929, 82.57,
+      -0.471457, 0.469816, 166.1,     0.04631,  -4.08551, 7.94861,  0.994521,  -3.525,    -4.129,
+      -13.972,  0.675232,  -2.168,    3.01879,  0.297992, -3.329,   33.07};
+  m.values = values;
+  return m;
+}
+
+Model model_from_json(const nlohmann::json& document, const std::string& origin) {
+  if (!document.is_object()) throw ConfigError(origin + ": a model file must be a JSON object");
+  static const char* const allowed[] = {"format", "name", "source", "notes", "parameters"};
+  for (const auto& [key, value] : document.items()) {
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) throw ConfigError(origin + ": unknown key '" + key + "'");
+  }
+  if (document.contains("format")) {
+    const auto& f = document.at("format");
+    if (!f.is_string() || f.get<std::string>() != "optbench-helicopter-model/1")
+      throw ConfigError(origin + ": format = " + f.dump() +
+                        " is not \"optbench-helicopter-model/1\"");
+  }
+  Model m;
+  for (const char* key : {"name", "source", "notes"}) {
+    if (!document.contains(key)) continue;
+    const auto& v = document.at(key);
+    if (!v.is_string()) throw ConfigError(origin + ": " + key + " must be a string");
+    (key == std::string("name") ? m.name : key == std::string("source") ? m.source : m.notes) =
+        v.get<std::string>();
+  }
+  if (!document.contains("parameters") || !document.at("parameters").is_object())
+    throw ConfigError(origin + ": missing object 'parameters'");
+  const auto& params = document.at("parameters");
+  for (const auto& [key, value] : params.items())
+    if (index_of(key) < 0)
+      throw ConfigError(origin + ": unknown parameter '" + key + "' (known: " + known_names() +
+                        ")");
+  for (auto name : parameter_names) {
+    const std::string key(name);
+    if (!params.contains(key)) throw ConfigError(origin + ": missing parameter '" + key + "'");
+    const auto& entry = params.at(key);
+    const nlohmann::json* number = &entry;
+    if (entry.is_object()) {
+      for (const auto& [k, v] : entry.items())
+        if (k != "value" && k != "unit" && k != "note")
+          throw ConfigError(origin + ": parameters." + key + ": unknown key '" + k + "'");
+      if (!entry.contains("value"))
+        throw ConfigError(origin + ": parameters." + key + ": missing 'value'");
+      number = &entry.at("value");
+    }
+    if (!number->is_number())
+      throw ConfigError(origin + ": parameters." + key + " = " + number->dump() +
+                        " is not a number");
+    const double value = number->get<double>();
+    if (!std::isfinite(value))
+      throw ConfigError(origin + ": parameters." + key + " is not finite");
+    m.set(name, value);
+  }
+  if (!(m.get("tau") > 0.0))
+    throw ConfigError(origin + ": parameters.tau = " + std::to_string(m.get("tau")) +
+                      " must be positive (rotor time constant)");
+  return m;
+}
+
+nlohmann::json model_to_json(const Model& model) {
+  nlohmann::json params = nlohmann::json::object();
+  for (std::size_t i = 0; i < parameter_names.size(); ++i) {
+    const std::string key(parameter_names[i]);
+    params[key] = {{"value", model.values[i]},
+                   {"unit", std::string(parameter_unit(parameter_names[i]))}};
+  }
+  return {{"format", "optbench-helicopter-model/1"},
+          {"name", model.name},
+          {"source", model.source},
+          {"notes", model.notes},
+          {"parameters", params}};
+}
+
+Model load_model_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("model file '" + path + "' cannot be opened");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError("model file '" + path + "': invalid JSON (" + e.what() + ")");
+  }
+  return model_from_json(document, "model file '" + path + "'");
+}
+
+void save_model_file(const Model& model, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    if (!out) throw ConfigError("cannot write model file '" + path + "'");
+    out << model_to_json(model).dump(2) << "\n";
+    out.flush();
+    if (!out) throw ConfigError("failed writing model file '" + path + "'");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw ConfigError("cannot move '" + temporary + "' to '" + path + "'");
+}
+
+}  // namespace optbench::heli
