@@ -4,7 +4,13 @@ add_library(optbench_harness STATIC
   version.cpp
   json_io.cpp
   list_command.cpp
-  optimize_command.cpp)
+  optimize_command.cpp
+  suite.cpp
+  convergence.cpp
+  atomic_file.cpp
+  run_record.cpp
+  runner.cpp
+  run_command.cpp)
 target_compile_definitions(optbench_harness PRIVATE
   OPTBENCH_VERSION="${PROJECT_VERSION}"
   OPTBENCH_GIT_COMMIT="${OPTBENCH_GIT_COMMIT}"

@@ -1,0 +1,21 @@
+#pragma once
+// Writing result files so that a crash, a kill or a full disk never leaves a
+// truncated file under the final name: write a temporary file in the same
+// directory, flush and fsync it, rename it over the target (atomic on POSIX
+// within one file system), then fsync the directory so the rename persists.
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+namespace optbench {
+
+// Suffix of temporary files; readers ignore files ending in it.
+inline constexpr std::string_view temporary_suffix = ".partial";
+
+// Throws std::runtime_error (with the path and errno text) on failure, after
+// removing the temporary file. `before_rename` is a test hook called after
+// the data is written and synced, before the rename.
+void write_file_atomically(const std::filesystem::path& target, std::string_view content,
+                           const std::function<void()>& before_rename = {});
+
+}  // namespace optbench

@@ -1,0 +1,56 @@
+#pragma once
+// A suite: which problems, which optimisers, how many runs, which budget.
+// Loaded from a JSON file (schema in harness/README.md) and validated in full
+// before anything runs: every problem and optimiser is constructed once from
+// its registry so that a bad parameter is reported with its field path
+// (e.g. "suite.optimizers[1].parameters.colony") rather than mid-suite.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/termination.hpp"
+
+namespace optbench {
+
+struct SuiteProblem {
+  std::string label;  // unique in the suite; names result folders
+  std::string name;   // registry name
+  std::string options_json;                   // options as compact JSON text
+  std::vector<double> targets;                // absolute values for ERT / ECDF
+};
+
+struct SuiteOptimizer {
+  std::string label;
+  std::string name;
+  std::string parameters_json;  // as given, compact JSON text
+};
+
+struct Suite {
+  std::string name;
+  std::string description;
+  std::uint64_t master_seed = 0;
+  int runs = 0;
+  Termination termination;  // budget (+ optional iteration limit); no target stop
+  std::vector<SuiteProblem> problems;
+  std::vector<SuiteOptimizer> optimizers;
+};
+
+// Parses and validates; fields in messages read "suite.problems[0].options.dimension".
+Suite parse_suite(const nlohmann::json& document);
+Suite load_suite_file(const std::filesystem::path& path);
+
+// The suite in canonical JSON form (what the runner stores as DIR/suite.json
+// and what resume compares against).
+nlohmann::json suite_to_json(const Suite& suite);
+
+// Per-run seed: FNV-1a 64 over "problem_label \x1f optimizer_label \x1f run",
+// xor the master seed, then one SplitMix64 step (see harness/README.md).
+// Depends only on the run's identity, never on its position in the suite.
+std::uint64_t derive_run_seed(std::uint64_t master_seed, const std::string& problem_label,
+                              const std::string& optimizer_label, int run);
+
+}  // namespace optbench
