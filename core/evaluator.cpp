@@ -78,12 +78,16 @@ Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& 
   using Clock = std::chrono::steady_clock;
   FailureNote failures;
   if (n > 0) {
-    const bool go_parallel = options_.parallel && seconds_per_evaluation_ > 0.0 && n > 1;
+    // Until the cost is known, and whenever one chunk would hold the whole
+    // batch, evaluate on this thread: a cheap batch pays no scheduling cost.
+    const double grain_estimate =
+        seconds_per_evaluation_ > 0.0
+            ? std::ceil(options_.target_chunk_seconds / seconds_per_evaluation_)
+            : static_cast<double>(n);
+    const bool go_parallel = options_.parallel && grain_estimate < static_cast<double>(n);
     const auto start = Clock::now();
     if (go_parallel) {
-      const auto grain = static_cast<std::size_t>(std::clamp<double>(
-          std::ceil(options_.target_chunk_seconds / seconds_per_evaluation_), 1.0,
-          static_cast<double>(n)));
+      const auto grain = static_cast<std::size_t>(std::max(1.0, grain_estimate));
       std::atomic<std::int64_t> busy_ns{0};
       tbb::parallel_for(
           tbb::blocked_range<Eigen::Index>(0, n, grain),

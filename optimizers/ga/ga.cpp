@@ -53,43 +53,27 @@ RegistryEntry<Optimizer> GaOptimizer::registry_entry() {
 
 namespace {
 
-// SBX on one variable pair, bounded form (Deb & Agrawal 1995; the bounded
-// spread factor as in Deb's NSGA-II reference code, 2002).
-void sbx_gene(double& a, double& b, double lo, double hi, double eta, Rng& rng) {
-  if (std::fabs(a - b) < 1e-14 || hi <= lo) return;
-  const double y1 = std::min(a, b), y2 = std::max(a, b);
+// SBX on one variable pair in its original form (Deb & Agrawal 1995):
+// spread factor beta from u ~ U[0,1], children symmetric about the parents'
+// mean, then clamped into the box. One pow per pair (the bounded variant of
+// Deb's later NSGA-II code needs four, for little gain on box problems).
+void sbx_gene(double& a, double& b, double lo, double hi, double exponent, Rng& rng) {
   const double u = rng.uniform();
-  auto spread = [&](double beta) {
-    const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
-    return u <= 1.0 / alpha ? std::pow(u * alpha, 1.0 / (eta + 1.0))
-                            : std::pow(1.0 / (2.0 - u * alpha), 1.0 / (eta + 1.0));
-  };
-  const double beta_lo = 1.0 + 2.0 * (y1 - lo) / (y2 - y1);
-  const double beta_hi = 1.0 + 2.0 * (hi - y2) / (y2 - y1);
-  double c1 = 0.5 * ((y1 + y2) - spread(beta_lo) * (y2 - y1));
-  double c2 = 0.5 * ((y1 + y2) + spread(beta_hi) * (y2 - y1));
-  c1 = std::clamp(c1, lo, hi);
-  c2 = std::clamp(c2, lo, hi);
-  if (rng.uniform() < 0.5) std::swap(c1, c2);
-  a = c1;
-  b = c2;
+  const double beta = u <= 0.5 ? std::pow(2.0 * u, exponent)
+                               : std::pow(1.0 / (2.0 * (1.0 - u)), exponent);
+  const double mean = 0.5 * (a + b), half = 0.5 * beta * (a - b);
+  a = std::clamp(mean + half, lo, hi);
+  b = std::clamp(mean - half, lo, hi);
 }
 
-// Polynomial mutation, bounded form (Deb & Goyal 1996; Deb 2001, sec. 4.2.2).
-double polynomial_mutation(double y, double lo, double hi, double eta, Rng& rng) {
-  if (hi <= lo) return y;
-  const double d1 = (y - lo) / (hi - lo), d2 = (hi - y) / (hi - lo);
+// Polynomial mutation in its original form (Deb & Goyal 1996): perturbation
+// delta in (-1, 1) with density ~ (1 - |delta|)^eta_m, scaled by the box
+// width, then clamped into the box.
+double polynomial_mutation(double y, double lo, double hi, double exponent, Rng& rng) {
   const double u = rng.uniform();
-  const double power = 1.0 / (eta + 1.0);
-  double dq;
-  if (u < 0.5) {
-    const double v = 2.0 * u + (1.0 - 2.0 * u) * std::pow(1.0 - d1, eta + 1.0);
-    dq = std::pow(v, power) - 1.0;
-  } else {
-    const double v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(1.0 - d2, eta + 1.0);
-    dq = 1.0 - std::pow(v, power);
-  }
-  return std::clamp(y + dq * (hi - lo), lo, hi);
+  const double delta = u < 0.5 ? std::pow(2.0 * u, exponent) - 1.0
+                               : 1.0 - std::pow(2.0 * (1.0 - u), exponent);
+  return std::clamp(y + delta * (hi - lo), lo, hi);
 }
 
 }  // namespace
@@ -112,6 +96,8 @@ void GaOptimizer::run(Evaluator& evaluator, Rng& rng) const {
   Eigen::VectorXd next_values(n);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   Eigen::VectorXd partner(d);
+  const double sbx_exponent = 1.0 / (eta_c_ + 1.0);
+  const double mutation_exponent = 1.0 / (eta_m_ + 1.0);
 
   auto tournament = [&]() {
     Eigen::Index best = rng.index(n);
@@ -131,7 +117,7 @@ void GaOptimizer::run(Evaluator& evaluator, Rng& rng) const {
       b = pop.col(p2);
       if (rng.uniform() < crossover_) {
         for (Eigen::Index j = 0; j < d; ++j)
-          if (rng.uniform() < 0.5) sbx_gene(a(j), b(j), bounds.lower(j), bounds.upper(j), eta_c_, rng);
+          if (rng.uniform() < 0.5) sbx_gene(a(j), b(j), bounds.lower(j), bounds.upper(j), sbx_exponent, rng);
       }
       if (c + 1 < children) offspring.col(c + 1) = b;
     }
@@ -139,7 +125,8 @@ void GaOptimizer::run(Evaluator& evaluator, Rng& rng) const {
       for (Eigen::Index j = 0; j < d; ++j)
         if (rng.uniform() < mutation_)
           offspring(j, c) =
-              polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j), eta_m_, rng);
+              polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j),
+                                  mutation_exponent, rng);
 
     evaluator.evaluate(offspring, offspring_values);
     if (evaluator.should_stop()) break;

@@ -3,14 +3,15 @@
 //
 // Selection: binary tournament (Goldberg & Deb, "A comparative analysis of
 // selection schemes used in genetic algorithms", FOGA 1991).
-// Crossover: simulated binary crossover, SBX (Deb & Agrawal, "Simulated binary
-// crossover for continuous search space", Complex Systems 9:115-148, 1995),
-// applied to a pair with probability `crossover` (default 0.8), each variable
-// swapped/spread with probability 0.5, distribution index eta_c (default 15).
-// Mutation: polynomial mutation (Deb & Goyal, "A combined genetic adaptive
-// search (GeneAS)", Computer Science and Informatics 26(4), 1996), each gene
-// mutated with probability `mutation` (default 0.2, the paper's value),
-// distribution index eta_m (default 20). Both operators stay inside the box.
+// Crossover: simulated binary crossover, SBX, in its original form (Deb &
+// Agrawal, "Simulated binary crossover for continuous search space", Complex
+// Systems 9:115-148, 1995), applied to a pair with probability `crossover`
+// (default 0.8), each variable spread with probability 0.5, distribution
+// index eta_c (default 15); children are clamped into the box.
+// Mutation: polynomial mutation, original form (Deb & Goyal, "A combined
+// genetic adaptive search (GeneAS)", Computer Science and Informatics 26(4),
+// 1996), each gene mutated with probability `mutation` (default 0.2, the
+// paper's value), distribution index eta_m (default 20), clamped into the box.
 // Elitism: the `elites` best (default 1) pass unchanged and are not re-evaluated.
 //
 // One generation = population - elites new children, evaluated as one batch.

@@ -63,8 +63,8 @@ void PsoOptimizer::run(Evaluator& evaluator, Rng& rng) const {
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < d; ++j) {
         const double r1 = rng.uniform(), r2 = rng.uniform();
-        double vel = chi_ * (v(j, i) + c1_ * r1 * (personal(j, i) - x(j, i)) +
-                             c2_ * r2 * (personal(j, global) - x(j, i)));
+        double vel = chi_ * v(j, i) + c1_ * r1 * (personal(j, i) - x(j, i)) +
+                     c2_ * r2 * (personal(j, global) - x(j, i));
         vel = std::clamp(vel, -vlimit(j), vlimit(j));
         double pos = x(j, i) + vel;
         if (pos < bounds.lower(j)) {

@@ -4,9 +4,12 @@
 // Clerc & Kennedy, "The particle swarm - explosion, stability, and convergence
 // in a multidimensional complex space", IEEE TEC 6(1):58-73, 2002).
 //
-// v <- chi (v + c1 r1 (p_i - x) + c2 r2 (g - x)), x <- x + v, with r1, r2 ~ U[0,1]
-// per component; chi = 0.7298, c1 = c2 = 1.49618 (the constriction values of
-// Clerc & Kennedy with phi = 4.1, as used by Eberhart & Shi, CEC 2000).
+// v <- chi v + c1 r1 (p_i - x) + c2 r2 (g - x), x <- x + v, with r1, r2 ~ U[0,1]
+// per component; chi = 0.7298, c1 = c2 = 1.49618. This is Clerc & Kennedy's
+// constricted update chi (v + phi1 r1 (p - x) + phi2 r2 (g - x)) with
+// phi1 = phi2 = 2.05 and the products c = chi * phi written out (Eberhart &
+// Shi, "Comparing inertia weights and constriction factors in particle swarm
+// optimization", CEC 2000).
 // Velocity clamp: |v_j| <= vmax * (upper_j - lower_j), vmax = 0.5 by default.
 // Bounds: a component leaving the box is put on the bound and its velocity
 // set to zero ("absorbing walls", Robinson & Rahmat-Samii, IEEE TAP 52(2), 2004).
