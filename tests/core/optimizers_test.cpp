@@ -63,9 +63,10 @@ TEST(Convergence, PsoSolvesSphere10) {
 }
 
 // The real-coded GA with the paper's per-gene mutation rate 0.2 keeps
-// perturbing good children; it gets near the optimum but not to 1e-8.
+// perturbing good children; it gets near the optimum but not to 1e-8 (worst
+// of these seeds at this budget: 0.015).
 TEST(Convergence, GaReachesItsDocumentedThresholdOnSphere10) {
-  for (auto seed : kSeeds) EXPECT_LT(best_after("ga", {}, "sphere", 10, 50000, seed), 1.0);
+  for (auto seed : kSeeds) EXPECT_LT(best_after("ga", {}, "sphere", 10, 50000, seed), 0.1);
 }
 
 TEST(Convergence, AbcSolvesRastrigin10OnMostSeeds) {
