@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   optbench::cli::add_list_command(app, dispatch);
   optbench::cli::add_optimize_command(app, dispatch);
   optbench::cli::add_run_command(app, dispatch);
+  optbench::cli::add_export_command(app, dispatch);
+  optbench::cli::add_report_command(app, dispatch);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

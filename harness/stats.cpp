@@ -1,0 +1,237 @@
+#include "harness/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/normal.hpp>
+
+namespace optbench::stats {
+
+double quantile(std::vector<double> v, double probability) {
+  if (v.empty()) throw std::invalid_argument("quantile of an empty sample");
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) - 1.0) * probability;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Summary summarize(std::vector<double> v) {
+  if (v.empty()) throw std::invalid_argument("summary of an empty sample");
+  Summary s;
+  s.n = v.size();
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  s.median = quantile(v, 0.5);
+  s.q1 = quantile(v, 0.25);
+  s.q3 = quantile(v, 0.75);
+  // Two-pass mean and variance: values can be ~1e300 (penalties) next to ~1.
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(s.n);
+  double squares = 0;
+  for (double x : v) squares += (x - s.mean) * (x - s.mean);
+  s.sd = s.n > 1 ? std::sqrt(squares / static_cast<double>(s.n - 1)) : 0.0;
+  return s;
+}
+
+TargetOutcome expected_running_time(double target,
+                                    const std::vector<std::optional<std::int64_t>>& hits,
+                                    const std::vector<std::int64_t>& used) {
+  if (hits.size() != used.size()) throw std::invalid_argument("hits and used differ in size");
+  TargetOutcome out;
+  out.target = target;
+  out.runs = hits.size();
+  double total = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (hits[i]) {
+      ++out.successes;
+      total += static_cast<double>(*hits[i]);
+    } else {
+      total += static_cast<double>(used[i]);
+    }
+  }
+  out.success_rate = out.runs ? static_cast<double>(out.successes) / static_cast<double>(out.runs) : 0;
+  out.ert = out.successes ? total / static_cast<double>(out.successes)
+                          : std::numeric_limits<double>::infinity();
+  return out;
+}
+
+std::vector<double> average_ranks(const std::vector<double>& values) {
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  std::vector<double> ranks(values.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && values[order[j + 1]] == values[order[i]]) ++j;
+    const double rank = 0.5 * static_cast<double>(i + j) + 1.0;  // mean of ranks i+1 .. j+1
+    for (std::size_t t = i; t <= j; ++t) ranks[order[t]] = rank;
+    i = j + 1;
+  }
+  return ranks;
+}
+
+double mann_whitney_exact_cdf(std::size_t n1, std::size_t n2, double u) {
+  // Under H0 every choice of which n1 of the N = n1 + n2 ranks belong to the
+  // first sample is equally likely. count[m][s] = number of m-subsets of the
+  // ranks seen so far whose rank sum minus m(m+1)/2 is s (that excess is U).
+  // Adding rank r to an (m-1)-subset raises the excess by r - m.
+  const std::size_t max_u = n1 * n2;
+  std::vector<std::vector<long double>> count(n1 + 1, std::vector<long double>(max_u + 1, 0.0L));
+  count[0][0] = 1.0L;
+  const std::size_t total = n1 + n2;
+  for (std::size_t r = 1; r <= total; ++r)
+    for (std::size_t m = std::min(n1, r); m >= 1; --m) {
+      const std::size_t step = r - m;  // excess added; <= n2 whenever the subset can complete
+      if (step > n2) continue;
+      for (std::size_t s = max_u; s + 1 > step; --s) {
+        count[m][s] += count[m - 1][s - step];
+        if (s == 0) break;
+      }
+    }
+  long double all = 0, below = 0;
+  for (std::size_t s = 0; s <= max_u; ++s) {
+    all += count[n1][s];
+    if (static_cast<double>(s) <= u + 1e-9) below += count[n1][s];
+  }
+  return static_cast<double>(below / all);
+}
+
+double a12_smaller_is_better(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.empty() || y.empty()) throw std::invalid_argument("A12 of an empty sample");
+  double wins = 0;
+  for (double a : x)
+    for (double b : y) wins += a < b ? 1.0 : (a == b ? 0.5 : 0.0);
+  return wins / (static_cast<double>(x.size()) * static_cast<double>(y.size()));
+}
+
+const char* a12_magnitude(double a12) {
+  const double d = std::fabs(a12 - 0.5);
+  if (d < 0.06) return "negligible";
+  if (d < 0.14) return "small";
+  if (d < 0.21) return "medium";
+  return "large";
+}
+
+MannWhitney mann_whitney(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.empty() || y.empty()) throw std::invalid_argument("Mann-Whitney test of an empty sample");
+  const std::size_t n1 = x.size(), n2 = y.size(), n = n1 + n2;
+  std::vector<double> pooled(x);
+  pooled.insert(pooled.end(), y.begin(), y.end());
+  const std::vector<double> ranks = average_ranks(pooled);
+  double r1 = 0;
+  for (std::size_t i = 0; i < n1; ++i) r1 += ranks[i];
+  MannWhitney out;
+  const double dn1 = static_cast<double>(n1), dn2 = static_cast<double>(n2);
+  out.u = r1 - dn1 * (dn1 + 1.0) / 2.0;
+  out.a12 = 1.0 - out.u / (dn1 * dn2);  // U counts x > y; A12 here counts x < y
+
+  // Tie groups: sum of t^3 - t over groups of equal values.
+  std::vector<double> sorted(pooled);
+  std::sort(sorted.begin(), sorted.end());
+  double tie_term = 0;
+  bool ties = false;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && sorted[j + 1] == sorted[i]) ++j;
+    const double t = static_cast<double>(j - i + 1);
+    if (t > 1) ties = true;
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  const double mean_u = dn1 * dn2 / 2.0;
+  if (!ties && n1 <= mann_whitney_exact_limit && n2 <= mann_whitney_exact_limit) {
+    out.exact = true;
+    const double smaller = std::min(out.u, dn1 * dn2 - out.u);
+    out.p = std::min(1.0, 2.0 * mann_whitney_exact_cdf(n1, n2, smaller));
+    return out;
+  }
+  const double dn = static_cast<double>(n);
+  const double variance = dn1 * dn2 / 12.0 * ((dn + 1.0) - tie_term / (dn * (dn - 1.0)));
+  if (variance <= 0) {  // every value equal: no evidence of a difference
+    out.p = 1.0;
+    return out;
+  }
+  const double deviation = std::max(0.0, std::fabs(out.u - mean_u) - 0.5);
+  out.z = std::copysign(deviation / std::sqrt(variance), out.u - mean_u);
+  const boost::math::normal standard;
+  out.p = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(standard, std::fabs(out.z))));
+  return out;
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> adjusted(m);
+  double running = 0;  // step-down: adjusted values never decrease along the order
+  for (std::size_t i = 0; i < m; ++i) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - i) * p[order[i]]));
+    adjusted[order[i]] = running;
+  }
+  return adjusted;
+}
+
+Friedman friedman(const std::vector<std::vector<double>>& table) {
+  Friedman f;
+  f.blocks = table.size();
+  if (f.blocks < 2) throw std::invalid_argument("Friedman test needs at least 2 problems");
+  f.treatments = table.front().size();
+  if (f.treatments < 2) throw std::invalid_argument("Friedman test needs at least 2 optimisers");
+  const double N = static_cast<double>(f.blocks), k = static_cast<double>(f.treatments);
+  f.average_ranks.assign(f.treatments, 0.0);
+  for (const auto& row : table) {
+    if (row.size() != f.treatments) throw std::invalid_argument("Friedman table is ragged");
+    const auto ranks = average_ranks(row);
+    for (std::size_t j = 0; j < f.treatments; ++j) f.average_ranks[j] += ranks[j] / N;
+  }
+  // Demšar (2006), eq. in sec. 3.2.2 (no tie correction, as there).
+  double sum_squares = 0;
+  for (double r : f.average_ranks) sum_squares += r * r;
+  f.chi_square = 12.0 * N / (k * (k + 1.0)) * (sum_squares - k * (k + 1.0) * (k + 1.0) / 4.0);
+  f.chi_square = std::max(0.0, f.chi_square);  // rounding can leave -1e-15
+  const boost::math::chi_squared chi(k - 1.0);
+  f.chi_square_p = boost::math::cdf(boost::math::complement(chi, f.chi_square));
+  f.df1 = k - 1.0;
+  f.df2 = (k - 1.0) * (N - 1.0);
+  const double denominator = N * (k - 1.0) - f.chi_square;
+  if (denominator <= 0) {  // perfect agreement of all blocks: F is infinite
+    f.iman_davenport_f = std::numeric_limits<double>::infinity();
+    f.iman_davenport_p = 0.0;
+  } else {
+    f.iman_davenport_f = (N - 1.0) * f.chi_square / denominator;
+    const boost::math::fisher_f fisher(f.df1, f.df2);
+    f.iman_davenport_p = boost::math::cdf(boost::math::complement(fisher, f.iman_davenport_f));
+  }
+  f.best = static_cast<std::size_t>(
+      std::min_element(f.average_ranks.begin(), f.average_ranks.end()) - f.average_ranks.begin());
+  const double se = std::sqrt(k * (k + 1.0) / (6.0 * N));
+  const boost::math::normal standard;
+  f.z.assign(f.treatments, 0.0);
+  f.p.assign(f.treatments, 1.0);
+  f.p_holm.assign(f.treatments, 1.0);
+  std::vector<double> others_p;
+  std::vector<std::size_t> others;
+  for (std::size_t j = 0; j < f.treatments; ++j) {
+    if (j == f.best) continue;
+    f.z[j] = (f.average_ranks[j] - f.average_ranks[f.best]) / se;
+    f.p[j] = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(standard, std::fabs(f.z[j]))));
+    others.push_back(j);
+    others_p.push_back(f.p[j]);
+  }
+  const auto adjusted = holm_adjust(others_p);
+  for (std::size_t i = 0; i < others.size(); ++i) f.p_holm[others[i]] = adjusted[i];
+  return f;
+}
+
+}  // namespace optbench::stats

@@ -1,0 +1,180 @@
+#!/usr/bin/python3
+"""Figures for `optbench report DIR`, drawn from the CSV files it writes.
+
+Reads DIR/stats.json (problem/optimiser order, targets), DIR/runs.csv,
+DIR/convergence.csv and DIR/hits.csv; writes DIR/figures/{convergence,
+final_values,ecdf}.{png,svg}. Uses matplotlib (Debian: python3-matplotlib)
+with the non-interactive Agg backend. Exit status 3 means matplotlib or numpy
+is missing, so the caller can say what to install.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as error:  # pragma: no cover - depends on the machine
+    sys.stderr.write(f"report.py: {error}; install python3-matplotlib and python3-numpy\n")
+    sys.exit(3)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def grid_shape(n):
+    cols = min(3, n)
+    return math.ceil(n / cols), cols
+
+
+def make_axes(n, title):
+    rows, cols = grid_shape(n)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 3.9 * rows), squeeze=False)
+    for extra in axes.flat[n:]:
+        extra.set_visible(False)
+    fig.suptitle(title, fontsize=13)
+    return fig, list(axes.flat[:n])
+
+
+def y_scale(ax, values):
+    """Log scale where every value is positive; symmetric log if some are zero."""
+    values = np.asarray([v for v in values if np.isfinite(v)])
+    if values.size == 0:
+        return
+    if values.min() > 0:
+        ax.set_yscale("log")
+    elif values.min() >= 0 and values.max() > 0:
+        positive = values[values > 0]
+        ax.set_yscale("symlog", linthresh=float(positive.min()))
+
+
+def save(fig, out_dir, name):
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=110)
+    plt.close(fig)
+
+
+def convergence_figure(stats, convergence, out_dir):
+    # Best-so-far of each run as a step function of evaluations, sampled on a
+    # common log-spaced grid; the trace records every improvement, so the
+    # value at any grid point is exact.
+    traces = {}
+    for row in convergence:
+        key = (row["problem"], row["optimizer"], int(row["run"]))
+        traces.setdefault(key, ([], []))
+        traces[key][0].append(int(row["evaluation"]))
+        traces[key][1].append(float(row["best"]))
+    budget = int(stats["suite"]["budget"]["evaluations"])
+    grid = np.unique(np.round(np.logspace(0, math.log10(budget), 200)).astype(int))
+    problems = stats["problems"]
+    fig, axes = make_axes(len(problems), "Convergence: median best-so-far, IQR band")
+    for ax, problem in zip(axes, problems):
+        shown = []
+        for opt in problem["optimizers"]:
+            runs = [v for (p, o, _), v in traces.items() if p == problem["label"] and o == opt["label"]]
+            if not runs:
+                continue
+            curves = []
+            for evals, best in runs:
+                idx = np.searchsorted(np.asarray(evals), grid, side="right") - 1
+                curve = np.where(idx >= 0, np.asarray(best)[np.clip(idx, 0, None)], np.nan)
+                curves.append(curve)
+            curves = np.vstack(curves)
+            median = np.nanmedian(curves, axis=0)
+            q1, q3 = np.nanpercentile(curves, [25, 75], axis=0)
+            line, = ax.plot(grid, median, label=f"{opt['label']} (n={len(runs)})")
+            ax.fill_between(grid, q1, q3, color=line.get_color(), alpha=0.2, linewidth=0)
+            shown.extend(q1[np.isfinite(q1)])
+            shown.extend(q3[np.isfinite(q3)])
+        ax.set_xscale("log")
+        y_scale(ax, shown)
+        ax.set_title(problem["label"])
+        ax.set_xlabel("function evaluations")
+        ax.set_ylabel("best-so-far value")
+        ax.grid(True, which="major", alpha=0.3)
+        ax.legend(fontsize=8)
+    save(fig, out_dir, "convergence")
+
+
+def final_values_figure(stats, runs, out_dir):
+    problems = stats["problems"]
+    fig, axes = make_axes(len(problems), "Final best value per run")
+    for ax, problem in zip(axes, problems):
+        labels, data = [], []
+        for opt in problem["optimizers"]:
+            values = [float(r["best_value"]) for r in runs
+                      if r["problem"] == problem["label"] and r["optimizer"] == opt["label"]]
+            if values:
+                labels.append(opt["label"])
+                data.append(values)
+        ax.boxplot(data, labels=labels, showmeans=True,
+                   meanprops=dict(marker="^", markerfacecolor="white", markeredgecolor="black"))
+        for i, values in enumerate(data, start=1):  # the runs themselves, jittered
+            jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(values))
+            ax.scatter(np.full(len(values), i) + jitter, values, s=8, alpha=0.5, color="grey", zorder=3)
+        y_scale(ax, [v for values in data for v in values])
+        ax.set_title(problem["label"])
+        ax.set_xlabel("optimiser")
+        ax.set_ylabel("final best value")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.tick_params(axis="x", labelrotation=20)
+    from matplotlib.lines import Line2D
+    fig.legend(handles=[Line2D([], [], color="orange", label="median"),
+                        Line2D([], [], marker="^", linestyle="", markerfacecolor="white",
+                               markeredgecolor="black", label="mean"),
+                        Line2D([], [], marker="o", linestyle="", color="grey", alpha=0.5, label="runs")],
+               loc="upper right", fontsize=8)
+    save(fig, out_dir, "final_values")
+
+
+def ecdf_figure(stats, hits, out_dir):
+    # COCO-style runtime ECDF: over all (run, target) pairs of an optimiser,
+    # the fraction whose target was reached within x evaluations.
+    budget = int(stats["suite"]["budget"]["evaluations"])
+    problems = stats["problems"]
+    fig, axes = make_axes(len(problems), "Runtime ECDF to the targets")
+    for ax, problem in zip(axes, problems):
+        for opt in problem["optimizers"]:
+            rows = [h for h in hits if h["problem"] == problem["label"] and h["optimizer"] == opt["label"]]
+            if not rows:
+                continue
+            reached = np.sort([int(h["evaluations_to_target"]) for h in rows if h["evaluations_to_target"]])
+            xs = np.concatenate(([1], reached, [budget]))
+            ys = np.concatenate(([0], np.arange(1, len(reached) + 1), [len(reached)])) / len(rows)
+            ax.step(xs, ys, where="post", label=opt["label"])
+        ax.set_xscale("log")
+        ax.set_ylim(-0.02, 1.02)
+        targets = ", ".join(f"{t:.3g}" for t in problem["targets"])
+        ax.set_title(f"{problem['label']}\ntargets: {targets}", fontsize=10)
+        ax.set_xlabel("function evaluations")
+        ax.set_ylabel("fraction of (run, target) pairs reached")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+    save(fig, out_dir, "ecdf")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.stderr.write("usage: report.py RESULTS_DIR\n")
+        return 2
+    directory = sys.argv[1]
+    with open(os.path.join(directory, "stats.json")) as f:
+        stats = json.load(f)
+    out_dir = os.path.join(directory, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    convergence_figure(stats, read_csv(os.path.join(directory, "convergence.csv")), out_dir)
+    final_values_figure(stats, read_csv(os.path.join(directory, "runs.csv")), out_dir)
+    ecdf_figure(stats, read_csv(os.path.join(directory, "hits.csv")), out_dir)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
