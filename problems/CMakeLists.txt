@@ -7,7 +7,9 @@ add_library(optbench_heli_model STATIC helicopter/model.cpp)
 target_link_libraries(optbench_heli_model PUBLIC optbench_core PRIVATE optbench_warnings)
 
 # Sub-folders add their own libraries here (one line each).
+add_subdirectory(sysid)
 
 add_library(optbench_problems STATIC registry.cpp)
 target_link_libraries(optbench_problems PUBLIC optbench_classic optbench_heli_model
   PRIVATE optbench_warnings)
+target_link_libraries(optbench_problems PUBLIC optbench_sysid)

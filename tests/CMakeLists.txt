@@ -11,3 +11,4 @@ function(optbench_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(sysid)

@@ -1,0 +1,13 @@
+# System identification from flight data (Ma, Wu & Ding 2017, section 2):
+# smoothing filter, flight records, generator, sub-model costs, LM refinement.
+# Depends on core/ and the helicopter model only.
+add_library(optbench_sysid STATIC
+  smoothing.cpp
+  flight_record.cpp
+  discretise.cpp
+  submodel.cpp
+  generator.cpp
+  levenberg_marquardt.cpp
+  sysid_problem.cpp)
+target_link_libraries(optbench_sysid PUBLIC optbench_core optbench_heli_model
+  PRIVATE optbench_warnings)

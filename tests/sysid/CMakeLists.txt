@@ -1,0 +1,3 @@
+optbench_test(sysid_tests
+  smoothing_test.cpp
+  flight_record_test.cpp)
