@@ -152,3 +152,26 @@ TEST(Evaluator, TrajectoriesAreBitIdenticalAcrossThreadCounts) {
 }
 
 }  // namespace optbench
+
+#include "core/callbacks.hpp"
+
+namespace optbench {
+
+TEST(Callbacks, NoImprovementStopEndsAStalledRunAndTracesCompose) {
+  // A constant function never improves, so the run must stop on patience.
+  ClassicFunction flat("constant", 2, -1, 1, [](const VectorRef&) { return 1.0; });
+  NoImprovementStop stop(500);
+  TraceRecorder trace;
+  Observer* observers[] = {&stop, &trace};
+  Termination t;
+  t.max_evaluations = 100000;
+  const auto ga = optimizer_registry().make("ga", {});
+  const RunResult r = optimize(*ga, flat, t, 3, observers);
+  EXPECT_EQ(r.stop_reason, StopReason::observer);
+  EXPECT_GE(r.evaluations, 501);
+  EXPECT_LT(r.evaluations, 501 + 20);  // stops within the batch after patience ran out
+  ASSERT_EQ(trace.points().size(), 1u);  // a constant never improves after the first
+  EXPECT_EQ(trace.points()[0].first, 1);
+}
+
+}  // namespace optbench
