@@ -1,0 +1,4 @@
+optbench_test(harness_tests
+  stats_test.cpp
+  suite_test.cpp
+  runner_test.cpp)

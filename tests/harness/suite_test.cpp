@@ -1,0 +1,217 @@
+// Suite validation: every kind of bad suite is a ConfigError naming the field.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+#include "harness/suite.hpp"
+
+namespace optbench {
+namespace {
+
+using nlohmann::json;
+
+json good_suite() {
+  return json::parse(R"({
+    "name": "t", "master_seed": 1, "runs": 2,
+    "budget": {"evaluations": 100},
+    "targets": [1.0],
+    "problems": [{"label": "sphere-3", "name": "sphere", "options": {"dimension": 3}}],
+    "optimizers": [{"label": "abc", "name": "abc", "parameters": {"colony": 10}},
+                   {"label": "de-best", "name": "de", "parameters": {"strategy": "best1bin"}}]
+  })");
+}
+
+// Expects a ConfigError whose message contains `needle`.
+void expect_error(const json& suite, const std::string& needle) {
+  try {
+    (void)parse_suite(suite);
+    ADD_FAILURE() << "accepted a bad suite; expected an error mentioning " << needle;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+        << "message: " << e.what() << "\nexpected to contain: " << needle;
+  }
+}
+
+TEST(Suite, GoodSuiteParses) {
+  const Suite s = parse_suite(good_suite());
+  EXPECT_EQ(s.runs, 2);
+  EXPECT_EQ(s.termination.max_evaluations, 100);
+  ASSERT_EQ(s.optimizers.size(), 2u);
+  EXPECT_EQ(s.optimizers[1].label, "de-best");
+  EXPECT_EQ(s.problems[0].targets, std::vector<double>{1.0});
+  // Round trip through the canonical form.
+  EXPECT_EQ(suite_to_json(parse_suite(suite_to_json(s))), suite_to_json(s));
+}
+
+TEST(Suite, UnknownKeys) {
+  auto s = good_suite();
+  s["seeds"] = 3;
+  expect_error(s, "suite: unknown key 'seeds'");
+  s = good_suite();
+  s["budget"]["evals"] = 3;
+  expect_error(s, "suite.budget: unknown key 'evals'");
+  s = good_suite();
+  s["problems"][0]["dim"] = 3;
+  expect_error(s, "suite.problems[0]: unknown key 'dim'");
+  s = good_suite();
+  s["optimizers"][1]["params"] = json::object();
+  expect_error(s, "suite.optimizers[1]: unknown key 'params'");
+}
+
+TEST(Suite, MissingFields) {
+  for (const char* key : {"name", "master_seed", "runs", "budget", "problems", "optimizers"}) {
+    auto s = good_suite();
+    s.erase(key);
+    expect_error(s, std::string("suite.") + key + " is required");
+  }
+  auto s = good_suite();
+  s["budget"].erase("evaluations");
+  expect_error(s, "suite.budget.evaluations is required");
+  s = good_suite();
+  s["problems"][0].erase("name");
+  expect_error(s, "suite.problems[0].name is required");
+}
+
+TEST(Suite, WrongTypes) {
+  auto s = good_suite();
+  s["runs"] = "30";
+  expect_error(s, "suite.runs must be an integer");
+  s = good_suite();
+  s["runs"] = 30.5;
+  expect_error(s, "suite.runs must be an integer");
+  s = good_suite();
+  s["master_seed"] = -1;
+  expect_error(s, "suite.master_seed must be a non-negative integer");
+  s = good_suite();
+  s["budget"] = 100;
+  expect_error(s, "suite.budget must be an object");
+  s = good_suite();
+  s["problems"] = json::object();
+  expect_error(s, "suite.problems must be a non-empty array");
+  s = good_suite();
+  s["problems"][0]["options"] = json::array();
+  expect_error(s, "suite.problems[0].options must be an object");
+  s = good_suite();
+  s["targets"] = {1.0, "x"};
+  expect_error(s, "suite.targets[1] must be a number");
+  s = good_suite();
+  s["optimizers"][0]["parameters"]["colony"] = "many";
+  expect_error(s, "suite.optimizers[0].parameters.colony must be a number");
+  s = good_suite();
+  s["name"] = 5;
+  expect_error(s, "suite.name must be a string");
+}
+
+TEST(Suite, ImpossibleValues) {
+  auto s = good_suite();
+  s["runs"] = 0;
+  expect_error(s, "suite.runs = 0 is out of range");
+  s = good_suite();
+  s["budget"]["evaluations"] = 0;
+  expect_error(s, "suite.budget.evaluations = 0 is out of range");
+  s = good_suite();
+  s["budget"]["iterations"] = -5;
+  expect_error(s, "suite.budget.iterations = -5 is out of range");
+  s = good_suite();
+  s["problems"] = json::array();
+  expect_error(s, "suite.problems must be a non-empty array");
+  s = good_suite();
+  s["targets"] = {1.0, 1.0};
+  expect_error(s, "suite.targets contains a repeated value");
+}
+
+TEST(Suite, RegistryValidation) {
+  auto s = good_suite();
+  s["problems"][0]["name"] = "spheer";
+  expect_error(s, "suite.problems[0].name: unknown problem 'spheer'");
+  s = good_suite();
+  s["optimizers"][1]["name"] = "cmaes";
+  expect_error(s, "suite.optimizers[1].name: unknown optimizer 'cmaes'");
+  s = good_suite();
+  s["problems"][0]["options"]["dimension"] = 0;
+  expect_error(s, "suite.problems[0].options.dimension = 0 is out of range");
+  s = good_suite();
+  s["optimizers"][1]["parameters"]["colony"] = 10;
+  expect_error(s, "suite.optimizers[1].parameters: unknown parameter 'colony'");
+  s = good_suite();
+  s["optimizers"][0]["parameters"]["colony"] = 11;  // valid range, but ABC needs it even
+  expect_error(s, "suite.optimizers[0].parameters: abc.colony = 11 must be even");
+  s = good_suite();
+  s["optimizers"][1]["parameters"]["strategy"] = "best2";
+  expect_error(s, "suite.optimizers[1].parameters.strategy = 'best2' is not one of");
+}
+
+TEST(Suite, Labels) {
+  auto s = good_suite();
+  s["optimizers"][1]["label"] = "abc";
+  expect_error(s, "suite.optimizers[1].label = 'abc' is used twice");
+  s = good_suite();
+  s["problems"][0]["label"] = "a/b";
+  expect_error(s, "suite.problems[0].label = 'a/b' is not a valid label");
+  s = good_suite();
+  s["problems"].push_back(s["problems"][0]);
+  expect_error(s, "suite.problems[1].label = 'sphere-3' is used twice");
+  // Without a label, the registry name is the label.
+  s = good_suite();
+  s["problems"][0].erase("label");
+  EXPECT_EQ(parse_suite(s).problems[0].label, "sphere");
+}
+
+TEST(Suite, Files) {
+  const auto dir = std::filesystem::temp_directory_path() / "optbench_suite_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "broken.json") << "{\"name\": \"x\",";
+  }
+  try {
+    (void)load_suite_file(dir / "broken.json");
+    ADD_FAILURE() << "accepted broken JSON";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not valid JSON"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)load_suite_file(dir / "absent.json"), ConfigError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Suite, ShippedSuitesAreValidOrWaitForTheirProblem) {
+  // Every suite under suites/ must validate; a suite naming a problem that is
+  // not registered in this build (helicopter, while it is being written) may
+  // only fail with "unknown problem".
+  const char* source = std::getenv("OPTBENCH_SOURCE_DIR");
+  ASSERT_NE(source, nullptr);
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(source) / "suites")) {
+    if (entry.path().extension() != ".json") continue;
+    ++checked;
+    try {
+      (void)load_suite_file(entry.path());
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown problem"), std::string::npos)
+          << entry.path() << ": " << e.what();
+    }
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST(Seeds, DependOnIdentityOnly) {
+  const auto a = derive_run_seed(1, "sphere-10", "abc", 0);
+  EXPECT_EQ(a, derive_run_seed(1, "sphere-10", "abc", 0));
+  EXPECT_NE(a, derive_run_seed(2, "sphere-10", "abc", 0));
+  EXPECT_NE(a, derive_run_seed(1, "sphere-10", "abc", 1));
+  EXPECT_NE(a, derive_run_seed(1, "sphere-10", "de", 0));
+  EXPECT_NE(a, derive_run_seed(1, "sphere-1", "0abc", 0));  // separator prevents aliasing
+  // Pinned values, computed independently by the Python snippet in
+  // harness/README.md ("Per-run seeds"): changing the derivation would
+  // silently change every stored result.
+  EXPECT_EQ(derive_run_seed(0, "p", "o", 0), 11142094514995750557ULL);
+  EXPECT_EQ(derive_run_seed(20171, "sphere-10", "abc", 7), 2381580442081794661ULL);
+}
+
+}  // namespace
+}  // namespace optbench
