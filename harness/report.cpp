@@ -442,7 +442,7 @@ std::string markdown(const json& s, const ReportOutcome& outcome) {
     md << "\nFriedman χ² = " << short_number(f["chi_square"]) << " (df " << f["chi_square_df"]
        << "), p = " << p_text(f["chi_square_p"]) << "; Iman–Davenport F = "
        << (f["iman_davenport_f"].is_null() ? "∞" : short_number(f["iman_davenport_f"])) << " (df "
-       << f["df1"] << ", " << f["df2"] << "), p = " << p_text(f["iman_davenport_p"]) << ".\n\n";
+       << f["df1"].get<long>() << ", " << f["df2"].get<long>() << "), p = " << p_text(f["iman_davenport_p"]) << ".\n\n";
     md << "Post-hoc against the best-ranked (" << f["best"].get<std::string>()
        << "): z = (R_i − R_best)/√(k(k+1)/6N), Holm-adjusted.\n\n"
           "| optimiser | z | p | p (Holm) | worse than best at α = 0.05 |\n|---|---|---|---|---|\n";
