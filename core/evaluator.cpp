@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -33,13 +35,16 @@ Evaluator::Evaluator(const Problem& problem, Termination termination,
 
 // A failure inside a parallel chunk is recorded per candidate: the value slot
 // gets NaN and the message is kept (first by candidate index, so the recorded
-// text does not depend on thread timing).
+// text does not depend on thread timing). Only failures touch the mutex.
+enum class NotedFailure : unsigned char { exception, time_limit };
 struct FailureNote {
   std::mutex mutex;
   Eigen::Index index = std::numeric_limits<Eigen::Index>::max();
   std::string message;
-  void note(Eigen::Index i, std::string text) {
+  std::vector<std::pair<Eigen::Index, NotedFailure>> noted;  // unordered until sorted
+  void note(Eigen::Index i, NotedFailure kind, std::string text) {
     std::lock_guard lock(mutex);
+    noted.emplace_back(i, kind);
     if (i < index) {
       index = i;
       message = std::move(text);
@@ -47,24 +52,55 @@ struct FailureNote {
   }
 };
 
+namespace {
+template <class Evaluate>
+void evaluate_guarded(Eigen::Index i, Eigen::VectorXd& values, FailureNote& failures,
+                      Evaluate&& evaluate) {
+  try {
+    values(i) = evaluate();
+  } catch (const std::exception& e) {
+    values(i) = std::numeric_limits<double>::quiet_NaN();
+    failures.note(i, NotedFailure::exception, std::string("exception: ") + e.what());
+  } catch (...) {
+    values(i) = std::numeric_limits<double>::quiet_NaN();
+    failures.note(i, NotedFailure::exception, "exception of unknown type");
+  }
+}
+}  // namespace
+
 void Evaluator::evaluate_range(const Population& candidates, Eigen::Index first,
                                Eigen::Index count, Eigen::VectorXd& values,
                                FailureNote& failures) const {
+  if (options_.max_evaluation_seconds > 0.0) {
+    evaluate_range_timed(candidates, first, count, values, failures);
+    return;
+  }
   try {
     problem_.evaluate_batch(candidates, first, count, values);
   } catch (...) {
     // The batch path failed somewhere: redo point by point so that only the
     // failing candidates are penalised.
-    for (Eigen::Index i = first; i < first + count; ++i) {
-      try {
-        values(i) = problem_.evaluate(candidates.col(i));
-      } catch (const std::exception& e) {
-        values(i) = std::numeric_limits<double>::quiet_NaN();
-        failures.note(i, std::string("exception: ") + e.what());
-      } catch (...) {
-        values(i) = std::numeric_limits<double>::quiet_NaN();
-        failures.note(i, "exception of unknown type");
-      }
+    for (Eigen::Index i = first; i < first + count; ++i)
+      evaluate_guarded(i, values, failures, [&] { return problem_.evaluate(candidates.col(i)); });
+  }
+}
+
+// One candidate at a time, each timed on its own, so that a slow one is
+// charged to itself rather than to its batch.
+void Evaluator::evaluate_range_timed(const Population& candidates, Eigen::Index first,
+                                     Eigen::Index count, Eigen::VectorXd& values,
+                                     FailureNote& failures) const {
+  using Clock = std::chrono::steady_clock;
+  for (Eigen::Index i = first; i < first + count; ++i) {
+    const auto start = Clock::now();
+    evaluate_guarded(i, values, failures, [&] { return problem_.evaluate(candidates.col(i)); });
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (seconds > options_.max_evaluation_seconds && !std::isnan(values(i))) {
+      values(i) = std::numeric_limits<double>::quiet_NaN();
+      failures.note(i, NotedFailure::time_limit,
+                    "time limit: evaluation took " + std::to_string(seconds) +
+                        " s, limit max_evaluation_seconds = " +
+                        std::to_string(options_.max_evaluation_seconds) + " s");
     }
   }
 }
@@ -109,10 +145,18 @@ Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& 
     }
   }
   // Bookkeeping and observers run in candidate order on this thread.
+  std::sort(failures.noted.begin(), failures.noted.end());
+  auto next_noted = failures.noted.cbegin();
   for (Eigen::Index i = 0; i < n; ++i) {
     double v = values(i);
     if (!std::isfinite(v)) {
       ++failures_;
+      while (next_noted != failures.noted.cend() && next_noted->first < i) ++next_noted;
+      if (next_noted != failures.noted.cend() && next_noted->first == i)
+        ++(next_noted->second == NotedFailure::exception ? failure_counts_.exceptions
+                                                         : failure_counts_.time_limit);
+      else
+        ++(std::isnan(v) ? failure_counts_.not_a_number : failure_counts_.infinite);
       if (first_failure_.empty())
         first_failure_ = failures.index == i ? failures.message
                          : std::isnan(v)     ? "evaluation returned NaN"

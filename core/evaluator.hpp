@@ -21,6 +21,27 @@ struct EvaluatorOptions {
   // Chunks handed to one task aim at this much work, so a cheap batch runs on
   // the calling thread and an expensive one spreads across the pool.
   double target_chunk_seconds = 50e-6;
+  // Per-evaluation wall-clock limit in seconds; 0 (the default) disables it.
+  // An evaluation that takes longer is recorded as a failure (counted in
+  // RunResult::failed_evaluations, message in first_failure) and gets the
+  // problem's failure_value(). The evaluation is not interrupted (a thread
+  // cannot be stopped safely): the limit is checked when it returns, so a
+  // hanging evaluation still hangs. With the limit on, candidates are timed
+  // one by one (evaluate_batch is not used) and results depend on machine
+  // speed and load, which breaks bit-reproducibility across machines: that is
+  // why it is off by default.
+  double max_evaluation_seconds = 0.0;
+};
+
+// Failed evaluations by cause (their sum is RunResult::failed_evaluations).
+struct FailureCounts {
+  std::int64_t exceptions = 0;   // evaluate() threw
+  std::int64_t not_a_number = 0;
+  std::int64_t infinite = 0;
+  std::int64_t time_limit = 0;   // took longer than max_evaluation_seconds
+  [[nodiscard]] std::int64_t total() const {
+    return exceptions + not_a_number + infinite + time_limit;
+  }
 };
 
 class Evaluator {
@@ -47,6 +68,7 @@ class Evaluator {
   [[nodiscard]] const Vector& best_x() const { return best_x_; }
   [[nodiscard]] const Problem& problem() const { return problem_; }
   [[nodiscard]] const Bounds& bounds() const { return bounds_; }
+  [[nodiscard]] const FailureCounts& failure_counts() const { return failure_counts_; }
 
   // Final record; call once the optimiser has returned.
   RunResult finish();
@@ -54,6 +76,8 @@ class Evaluator {
  private:
   void evaluate_range(const Population& candidates, Eigen::Index first, Eigen::Index count,
                       Eigen::VectorXd& values, FailureNote& failures) const;
+  void evaluate_range_timed(const Population& candidates, Eigen::Index first, Eigen::Index count,
+                            Eigen::VectorXd& values, FailureNote& failures) const;
 
   const Problem& problem_;
   Bounds bounds_;
@@ -63,6 +87,7 @@ class Evaluator {
   std::int64_t used_ = 0;
   std::int64_t iterations_ = 0;
   std::int64_t failures_ = 0;
+  FailureCounts failure_counts_;
   std::string first_failure_;
   double best_value_;
   Vector best_x_;
