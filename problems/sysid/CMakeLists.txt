@@ -8,6 +8,7 @@ add_library(optbench_sysid STATIC
   submodel.cpp
   generator.cpp
   levenberg_marquardt.cpp
+  identification.cpp
   sysid_problem.cpp)
 target_link_libraries(optbench_sysid PUBLIC optbench_core optbench_heli_model
   PRIVATE optbench_warnings)

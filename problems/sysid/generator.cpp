@@ -86,7 +86,7 @@ void check_options(const GeneratorOptions& o) {
 // col lat lon ped: sized so that, on the R-50, attitudes swing a few degrees
 // and rates a few tens of deg/s — a hover identification flight, not
 // aerobatics (Mettler et al. 2002 report similar sweep excursions).
-constexpr double excitation_amplitude[4] = {0.08, 0.06, 0.06, 0.04};
+constexpr double excitation_amplitude[4] = {0.2, 0.15, 0.15, 0.1};
 constexpr double remnant_fraction = 0.15;  // remnant sigma / excitation amplitude
 constexpr double remnant_time_constant = 0.5;  // s
 constexpr double sweep_f0 = 0.2, sweep_f1 = 3.0;  // Hz
@@ -121,7 +121,7 @@ std::vector<FlightRecord> generate_flight_records(const heli::Model& model,
   // attitude and its rates, not the rotor's tilt).
   Eigen::VectorXd q_weights(state_count);
   //           u    v    w    theta phi  q    p    a_s  b_s  r    psi
-  q_weights << 0.5, 0.5, 0.5, 20.0, 20.0, 1.0, 1.0, 0.0, 0.0, 1.0, 5.0;
+  q_weights << 0.5, 0.5, 0.5, 5.0, 5.0, 1.0, 1.0, 0.0, 0.0, 1.0, 5.0;
   const Eigen::MatrixXd q = q_weights.asDiagonal();
   const Eigen::MatrixXd r = Eigen::VectorXd::Constant(input_count, 200.0).asDiagonal();
   const Eigen::MatrixXd k_full = discrete_lqr(d.phi, d.gamma0, q, r);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 #include "core/errors.hpp"
 #include "problems/sysid/discretise.hpp"
 #include "problems/sysid/smoothing.hpp"
@@ -297,12 +299,90 @@ void SubModelCost::run(const VectorRef& x, std::size_t record, Sink&& sink) cons
   }
 }
 
+Eigen::Index SubModelCost::simulate_output_error(const VectorRef& x, std::size_t record,
+                                                 Eigen::MatrixXd& predicted) const {
+  const Layout& l = layout_of(sub_model_);
+  const Prepared& p = prepared_[record];
+  Eigen::MatrixXd a, b;
+  build_system(sub_model_, model_with(x), a, b);
+  std::vector<bool> foh;
+  for (const auto& src : l.inputs) foh.push_back(!src.pilot);
+  const DiscreteSystem d = discretise(a, b, p.step, foh);
+  const Eigen::Index n = p.smoothed.rows(), states = a.rows();
+  const auto fitted = static_cast<Eigen::Index>(l.fitted_states.size());
+  auto fitted_state = [&](Eigen::Index c) { return l.fitted_states[static_cast<std::size_t>(c)]; };
+  auto fitted_channel = [&](Eigen::Index c) {
+    return l.measured_of_state[static_cast<std::size_t>(fitted_state(c))];
+  };
+  // Column 0: response from the measured initial state under the inputs;
+  // column 1 + c: free response to a unit change of fitted state c at k = 0.
+  Eigen::MatrixXd response = Eigen::MatrixXd::Zero(states, 1 + fitted), next(states, 1 + fitted);
+  for (Eigen::Index s = 0; s < states; ++s) {
+    const int channel = l.measured_of_state[static_cast<std::size_t>(s)];
+    if (channel >= 0) response(s, 0) = p.smoothed(0, channel);
+  }
+  for (Eigen::Index c = 0; c < fitted; ++c) response(fitted_state(c), 1 + c) = 1.0;
+  Eigen::MatrixXd forced = Eigen::MatrixXd::Zero(n, fitted);
+  Eigen::MatrixXd sensitivity = Eigen::MatrixXd::Zero(n * fitted, fitted);
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(fitted, fitted);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(fitted);
+  Eigen::Index lost = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (k > 0) {
+      const auto z0 = p.drive.row(k - 1).transpose();
+      const auto z1 = p.drive.row(k).transpose();
+      next.noalias() = d.phi * response;
+      next.col(0).noalias() += d.gamma0 * z0;
+      next.col(0).noalias() += d.gamma1 * (z1 - z0);
+      if (!next.allFinite() || next.cwiseAbs().maxCoeff() > divergence_limit) {
+        lost = k;
+        break;
+      }
+      response.swap(next);
+    }
+    for (Eigen::Index c = 0; c < fitted; ++c) {
+      forced(k, c) = response(fitted_state(c), 0);
+      sensitivity.row(k * fitted + c) = response.row(fitted_state(c)).tail(fitted);
+    }
+    if (k == 0) continue;  // the initial sample is not a residual
+    for (Eigen::Index c = 0; c < fitted; ++c) {
+      const double w2 = output_weight_(c) * output_weight_(c);
+      const auto g = sensitivity.row(k * fitted + c);
+      normal.noalias() += w2 * g.transpose() * g;
+      rhs.noalias() += w2 * (p.smoothed(k, fitted_channel(c)) - forced(k, c)) * g.transpose();
+    }
+  }
+  predicted = forced;  // rows from `lost` on are not used
+  if (lost > 0) return lost;
+  const Eigen::VectorXd offset = normal.ldlt().solve(rhs);
+  if (!offset.allFinite()) return 1;
+  for (Eigen::Index k = 0; k < n; ++k)
+    predicted.row(k) = forced.row(k) +
+                       (sensitivity.middleRows(k * fitted, fitted) * offset).transpose();
+  return 0;
+}
+
 void SubModelCost::residuals(const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out) const {
   const Layout& l = layout_of(sub_model_);
   const auto fitted = static_cast<Eigen::Index>(l.fitted_states.size());
   Eigen::Index offset = 0;
   for (std::size_t r = 0; r < prepared_.size(); ++r) {
     const Prepared& p = prepared_[r];
+    if (cost_ == Cost::output_error) {
+      Eigen::MatrixXd predicted;
+      const Eigen::Index lost = simulate_output_error(x, r, predicted);
+      const Eigen::Index n = p.smoothed.rows();
+      for (Eigen::Index k = 1; k < n; ++k)
+        for (Eigen::Index c = 0; c < fitted; ++c) {
+          const int channel =
+              l.measured_of_state[static_cast<std::size_t>(l.fitted_states[static_cast<std::size_t>(c)])];
+          out(offset + (k - 1) * fitted + c) =
+              (lost > 0 && k >= lost) ? output_weight_(c) * diverged_residual
+                                      : output_weight_(c) * (p.smoothed(k, channel) - predicted(k, c));
+        }
+      offset += (n - 1) * fitted;
+      continue;
+    }
     struct Sink {
       const Layout& l;
       const Prepared& p;
@@ -337,6 +417,14 @@ Eigen::MatrixXd SubModelCost::predict(const VectorRef& x, std::size_t record) co
   const Layout& l = layout_of(sub_model_);
   const Prepared& p = prepared_.at(record);
   const auto fitted = static_cast<Eigen::Index>(l.fitted_states.size());
+  if (cost_ == Cost::output_error) {
+    Eigen::MatrixXd predicted;
+    const Eigen::Index lost = simulate_output_error(x, record, predicted);
+    if (lost > 0)
+      predicted.bottomRows(predicted.rows() - lost)
+          .setConstant(std::numeric_limits<double>::quiet_NaN());
+    return predicted;
+  }
   Eigen::MatrixXd out(p.smoothed.rows(), fitted);
   for (Eigen::Index c = 0; c < fitted; ++c)
     out(0, c) = p.smoothed(0, l.measured_of_state[static_cast<std::size_t>(l.fitted_states[static_cast<std::size_t>(c)])]);

@@ -19,8 +19,14 @@
 //
 // Costs, on residuals weighted by 1/||y_c - mean(y_c)|| per fitted channel c
 // (so each channel contributes its normalised squared error):
-//  output error (OE): the sub-model is simulated over the whole record from
-//    the measured initial state (flapping starts at 0), inputs as recorded.
+//  output error (OE): the sub-model is simulated over the whole record,
+//    inputs as recorded, flapping starting at 0. The initial values of the
+//    fitted states are nuisance parameters, one set per record, eliminated
+//    in closed form by variable projection (Golub & Pereyra, SIAM J. Numer.
+//    Anal. 10(2), 1973): the output is linear in them, so for given model
+//    parameters their least-squares values are solved for exactly. Starting
+//    from the noisy measured sample instead leaves a persistent offset in
+//    the integrated attitudes that biases the fit.
 //  prediction error (PEM): one-step-ahead prediction; before each step every
 //    state with a measured channel is reset to the measurement, the hidden
 //    flapping states keep the predictor's own values.
@@ -93,6 +99,10 @@ class SubModelCost {
   };
   template <class Sink>
   void run(const VectorRef& x, std::size_t record, Sink&& sink) const;
+  // OE prediction with the initial fitted states projected out; returns the
+  // first diverged sample, or 0 if none (rows from there on are undefined).
+  Eigen::Index simulate_output_error(const VectorRef& x, std::size_t record,
+                                     Eigen::MatrixXd& predicted) const;
 
   SubModel sub_model_;
   Cost cost_;
