@@ -200,7 +200,7 @@ Model load_model_file(const std::string& path) {
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw ConfigError("model file '" + path + "': invalid JSON (" + e.what() + ")");
   }
   return model_from_json(document, "model file '" + path + "'");
