@@ -5,6 +5,7 @@ add_library(optbench_harness STATIC
   json_io.cpp
   list_command.cpp
   optimize_command.cpp
+  evaluate_command.cpp
   sysid_command.cpp
   suite.cpp
   convergence.cpp

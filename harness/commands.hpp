@@ -18,6 +18,7 @@ struct Dispatch {
 
 void add_list_command(CLI::App& app, Dispatch& dispatch);
 void add_optimize_command(CLI::App& app, Dispatch& dispatch);
+void add_evaluate_command(CLI::App& app, Dispatch& dispatch);
 void add_sysid_command(CLI::App& app, Dispatch& dispatch);
 void add_run_command(CLI::App& app, Dispatch& dispatch);
 void add_export_command(CLI::App& app, Dispatch& dispatch);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   optbench::cli::Dispatch dispatch;
   optbench::cli::add_list_command(app, dispatch);
   optbench::cli::add_optimize_command(app, dispatch);
+  optbench::cli::add_evaluate_command(app, dispatch);
   optbench::cli::add_sysid_command(app, dispatch);
   optbench::cli::add_run_command(app, dispatch);
   optbench::cli::add_export_command(app, dispatch);

@@ -10,10 +10,15 @@ target_link_libraries(optbench_heli_model PUBLIC optbench_core PRIVATE optbench_
 add_subdirectory(sysid)
 add_library(optbench_control STATIC control/control.cpp)
 target_link_libraries(optbench_control PUBLIC optbench_core PRIVATE optbench_warnings)
+add_library(optbench_helicopter STATIC helicopter/design.cpp helicopter/simulation_kernel.cpp
+  helicopter/problem.cpp)
+target_link_libraries(optbench_helicopter PUBLIC optbench_heli_model optbench_control
+  PRIVATE optbench_warnings)
 
 add_library(optbench_problems STATIC registry.cpp)
 target_link_libraries(optbench_problems PUBLIC optbench_classic optbench_heli_model
   PRIVATE optbench_warnings)
 target_link_libraries(optbench_problems PUBLIC optbench_sysid)
+target_link_libraries(optbench_problems PUBLIC optbench_helicopter)
 # Flight test, step responses, margins and Monte Carlo (issue 5).
 add_subdirectory(helicopter/flight)

@@ -1,6 +1,7 @@
 #include "problems/registry.hpp"
 
 #include "problems/classic/functions.hpp"
+#include "problems/helicopter/problem.hpp"
 #include "problems/sysid/sysid_problem.hpp"
 
 namespace optbench {
@@ -10,6 +11,7 @@ const Registry<Problem>& problem_registry() {
     Registry<Problem> r("problem");
     for (auto& entry : classic_registry_entries()) r.add(std::move(entry));
     // One line per further problem:
+    r.add(heli::helicopter_registry_entry());
     for (auto& entry : sysid::sysid_registry_entries()) r.add(std::move(entry));
     return r;
   }();

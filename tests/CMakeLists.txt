@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(control)
+add_subdirectory(helicopter)
 add_subdirectory(sysid)
 add_subdirectory(harness)
 add_subdirectory(reliability)
