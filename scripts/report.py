@@ -51,8 +51,11 @@ def y_scale(ax, values):
     if values.min() > 0:
         ax.set_yscale("log")
     elif values.min() >= 0 and values.max() > 0:
+        # Exact zeros (optimum reached): linear just around 0, log above;
+        # the axis starts at 0 since no value is negative.
         positive = values[values > 0]
         ax.set_yscale("symlog", linthresh=float(positive.min()))
+        ax.set_ylim(bottom=0.0)
 
 
 def save(fig, out_dir, name):
