@@ -41,7 +41,7 @@ struct IdentifyCliOptions {
   std::int64_t budget = 4000;
   std::uint64_t seed = 1;
   int passes = 1;
-  std::string search_cost = "oe";
+  std::string search_cost = "pem";
   std::string refine_cost = "oe";
   int lm_iterations = 100;
 };
@@ -168,6 +168,8 @@ int run_identify(const IdentifyCliOptions& o) {
     }
     stages.push_back({{"sub_model", std::string(sysid::to_string(s.sub_model))},
                       {"search_value", s.search_value},
+                      {"search_lm_cost", s.search_refined.cost},
+                      {"search_lm_iterations", s.search_refined.iterations},
                       {"refined_initial_cost", s.refined.initial_cost},
                       {"refined_cost", s.refined.cost},
                       {"lm_iterations", s.refined.iterations},

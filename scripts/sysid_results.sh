@@ -11,28 +11,21 @@ optbench="$build/harness/optbench"
 out=results/sysid
 work=${SYSID_WORK:-$build/sysid-work}   # flight records are regenerable: kept out of git
 mkdir -p "$out" "$work"
-jq_max() { /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d$2)" "$1"; }
 
 run_case() {  # run_case NAME NOISE SEED: generate 4 records, fit on 1-3, validate on 4
   local name=$1 noise=$2 seed=$3 dir="$work/$1"
   "$optbench" sysid generate --out "$dir" --records 4 --duration 60 --seed "$seed" --noise "$noise" > /dev/null
   "$optbench" sysid identify --records "$dir/record-01.csv,$dir/record-02.csv,$dir/record-03.csv" \
-    --out "$work/$name-model.json" --true-model "$dir/true-model.json" --optimizer de --budget 4000 \
+    --out "$work/$name-model.json" --true-model "$dir/true-model.json" --optimizer de --budget ${SYSID_BUDGET:-3000} \
     --seed "$seed" --passes 1 > "$work/$name-identify.json"
   "$optbench" sysid validate --model "$work/$name-model.json" --records "$dir/record-04.csv" \
     --true-model "$dir/true-model.json" --passes 1 --trace-out "$work/$name-trace.csv" > "$work/$name-validate.json"
 }
 
-# Default noise (1): the main result.
-run_case default 1 1
-cp "$work/default-model.json" "$out/identified-model.json"
-cp "$work/default-identify.json" "$out/identify-report.json"
-cp "$work/default-validate.json" "$out/validate-report.json"
-cp "$work/default-trace.csv" "$out/fig3-trace.csv"
-
-# Noise sweep (0 = noise-free acceptance case).
+# Noise sweep (0 = noise-free acceptance case; 1 = the stated default noise,
+# which is also the main result below).
 echo "noise,max_abs_relative_error,worst_parameter,median_abs_relative_error,fit_phi,fit_theta,fit_r" > "$out/noise-sweep.csv"
-for noise in 0 0.25 0.5 1 2 4 8; do
+for noise in 0 0.5 1 2 4; do
   run_case "noise-$noise" "$noise" 1
   /usr/bin/python3 - "$work/noise-$noise-identify.json" "$work/noise-$noise-validate.json" "$noise" >> "$out/noise-sweep.csv" <<'PY'
 import json, statistics, sys
@@ -43,6 +36,10 @@ print(f'{sys.argv[3]},{max(errs):.6g},{ident["versus_true_model"]["worst_paramet
       f'{statistics.median(errs):.6g},{fit["phi"]:.3f},{fit["theta"]:.3f},{fit["r"]:.3f}')
 PY
 done
+cp "$work/noise-1-model.json" "$out/identified-model.json"
+cp "$work/noise-1-identify.json" "$out/identify-report.json"
+cp "$work/noise-1-validate.json" "$out/validate-report.json"
+cp "$work/noise-1-trace.csv" "$out/fig3-trace.csv"
 cp "$work/noise-0-identify.json" "$out/noise-free-identify-report.json"
 /usr/bin/python3 scripts/plot_sysid.py "$out"
 echo "sysid results written to $out"

@@ -32,14 +32,25 @@ IdentifyReport identify(const std::vector<FlightRecord>& records, const Identify
     const SubModelProblem problem(search_cost);
     stage.search_x = search(problem, splitmix64(stage_seed));
     stage.search_value = search_cost->cost(stage.search_x);
-    const SubModelCost refine(s, options.refine_cost, records, options.passes, report.model);
-    LeastSquares ls;
-    ls.residual_count = refine.residual_count();
-    ls.bounds = submodel_bounds(s);
-    ls.residuals = [&refine](const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out) {
-      refine.residuals(x, out);
+    auto least_squares = [&s](const SubModelCost& c) {
+      LeastSquares ls;
+      ls.residual_count = c.residual_count();
+      ls.bounds = submodel_bounds(s);
+      ls.residuals = [&c](const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out) { c.residuals(x, out); };
+      return ls;
     };
-    stage.refined = levenberg_marquardt(ls, stage.search_x, options.lm);
+    // A global search rarely lands in the refine cost's basin to LM
+    // precision; polishing on the search cost first (the classical
+    // equation-error start for an output-error fit; Ljung, System
+    // Identification, 2nd ed., 1999, on initialising OE models)
+    // makes the final LM start close.
+    Vector start = stage.search_x;
+    if (options.search_cost != options.refine_cost) {
+      stage.search_refined = levenberg_marquardt(least_squares(*search_cost), start, options.lm);
+      start = stage.search_refined.x;
+    }
+    const SubModelCost refine(s, options.refine_cost, records, options.passes, report.model);
+    stage.refined = levenberg_marquardt(least_squares(refine), start, options.lm);
     report.model = refine.model_with(stage.refined.x);
     report.stages.push_back(std::move(stage));
   }

@@ -2,8 +2,8 @@
 // The identification pipeline of Ma, Wu & Ding 2017 section 2.2 as optbench
 // runs it: for each sub-model in turn (attitude first, since the other two
 // use its flapping states), a global search on one cost, then a
-// Levenberg–Marquardt refinement from the best point on a (possibly
-// different) cost, with standard errors; and validation by simulation on
+// Levenberg–Marquardt refinement from the best point (first on the search
+// cost, then on the refine cost if it differs), with standard errors; and validation by simulation on
 // records kept out of the fit.
 #include <cstdint>
 #include <functional>
@@ -39,7 +39,8 @@ struct StageReport {
   std::vector<std::string> names;
   Vector search_x;
   double search_value = 0.0;  // search_cost at search_x
-  LmResult refined;           // on refine_cost, from search_x
+  LmResult search_refined;    // LM on search_cost from search_x (when the costs differ)
+  LmResult refined;           // LM on refine_cost, from search_refined.x (or search_x)
 };
 
 struct IdentifyReport {
