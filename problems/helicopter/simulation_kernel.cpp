@@ -12,8 +12,10 @@
 #include "problems/helicopter/simulation_kernel.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Dense>
+#include <immintrin.h>
 
 #include "problems/control/detail/kernels.hpp"
 
@@ -28,10 +30,93 @@ constexpr int n = 20;
 constexpr int b = step_block;
 constexpr int position_row = 11;
 constexpr int integrator_row = 17;
+constexpr int max_blocks = 2000 / b;
+
+// sum over blocks s, experiments e and stacked rows r of
+//   (b s + j_r) |offset_{e,r} - (M S)_{r, 3s+e}|,
+// M = stacked rows (3b x 20, column-major), S = block start states (20 x 3
+// blocks). The one large product of the fitness, fused with its reduction so
+// the 3b x 3 x blocks positions are never stored.
+template <class Body>
+inline double itae_sum_body(const double* m, const double* starts, const double* offsets,
+                            const double* samples_in_block, int blocks, Body&& column_sum) {
+  double total = 0.0;
+  for (int s = 0; s < blocks; ++s) {
+    double plain = 0.0, weighted = 0.0;
+    for (int e = 0; e < 3; ++e)
+      column_sum(m, starts + (3 * s + e) * n, offsets + e * 3 * b, samples_in_block, plain,
+                 weighted);
+    total += static_cast<double>(s) * b * plain + weighted;
+  }
+  return total;
+}
+
+double itae_sum_generic(const double* m, const double* starts, const double* offsets,
+                        const double* samples_in_block, int blocks) {
+  return itae_sum_body(m, starts, offsets, samples_in_block, blocks,
+                       [](const double* mm, const double* col, const double* off,
+                          const double* sample, double& plain, double& weighted) {
+                         double acc[3 * b] = {};
+                         for (int q = 0; q < n; ++q)
+                           for (int r = 0; r < 3 * b; ++r) acc[r] += mm[q * 3 * b + r] * col[q];
+                         for (int r = 0; r < 3 * b; ++r) {
+                           const double err = std::abs(off[r] - acc[r]);
+                           plain += err;
+                           weighted += sample[r] * err;
+                         }
+                       });
+}
+
+// The same with AVX2 + FMA, chosen at run time (the project builds for
+// baseline x86-64, which has neither): 5 accumulators of 4 rows each over
+// the 20 states, one broadcast of the start state per state.
+__attribute__((target("avx2,fma"))) double itae_sum_avx2(const double* m, const double* starts,
+                                                         const double* offsets,
+                                                         const double* samples_in_block,
+                                                         int blocks) {
+  static_assert((3 * b) % 20 == 0, "row chunks of 20");
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+  double total = 0.0;
+  for (int s = 0; s < blocks; ++s) {
+    __m256d plain = _mm256_setzero_pd(), weighted = _mm256_setzero_pd();
+    for (int e = 0; e < 3; ++e) {
+      const double* col = starts + (3 * s + e) * n;
+      const double* off = offsets + e * 3 * b;
+      for (int chunk = 0; chunk < 3 * b; chunk += 20) {
+        __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, a3 = a0, a4 = a0;
+        for (int q = 0; q < n; ++q) {
+          const __m256d x = _mm256_broadcast_sd(col + q);
+          const double* mq = m + q * 3 * b + chunk;
+          a0 = _mm256_fmadd_pd(_mm256_loadu_pd(mq), x, a0);
+          a1 = _mm256_fmadd_pd(_mm256_loadu_pd(mq + 4), x, a1);
+          a2 = _mm256_fmadd_pd(_mm256_loadu_pd(mq + 8), x, a2);
+          a3 = _mm256_fmadd_pd(_mm256_loadu_pd(mq + 12), x, a3);
+          a4 = _mm256_fmadd_pd(_mm256_loadu_pd(mq + 16), x, a4);
+        }
+        const __m256d acc[5] = {a0, a1, a2, a3, a4};
+        for (int v = 0; v < 5; ++v) {
+          const int r = chunk + 4 * v;
+          const __m256d err =
+              _mm256_and_pd(_mm256_sub_pd(_mm256_loadu_pd(off + r), acc[v]), abs_mask);
+          plain = _mm256_add_pd(plain, err);
+          weighted = _mm256_fmadd_pd(_mm256_loadu_pd(samples_in_block + r), err, weighted);
+        }
+      }
+    }
+    alignas(32) double p4[4], w4[4];
+    _mm256_store_pd(p4, plain);
+    _mm256_store_pd(w4, weighted);
+    total += static_cast<double>(s) * b * ((p4[0] + p4[1]) + (p4[2] + p4[3])) +
+             ((w4[0] + w4[1]) + (w4[2] + w4[3]));
+  }
+  return total;
+}
 }  // namespace
 
 StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int samples) {
   const int blocks = samples / b;
+  if (samples % b != 0 || blocks > max_blocks || blocks < 1)
+    throw std::invalid_argument("step_costs: samples must be a multiple of step_block, at most 2000");
   const M20 phi = control::detail::expm<20>(a_closed * dt);
 
   // Steady states of the three unit steps: A x_ss = -B r, B r = -e_{17+i}.
@@ -69,19 +154,13 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
     }
   }
 
+  // Block start states S_s = Phi^{b s} e0 for all blocks, one column per
+  // (block, experiment); the effort is a quadratic form in them.
+  Eigen::Matrix<double, n, 3 * max_blocks> starts;
   M20x3 start = -x_ss;
-  double weighted_error = 0.0;  // sum_k k |error|, times dt^2 at the end
   double effort = 0.0;
-  Eigen::Matrix<double, 3 * b, 3> positions;
   for (int s = 0; s < blocks; ++s) {
-    positions.noalias() = stacked_positions * start;
-    const double base = static_cast<double>(s) * b;
-    for (int j = 0; j < b; ++j) {
-      double row_error = 0.0;
-      for (int e = 0; e < 3; ++e)
-        for (int i = 0; i < 3; ++i) row_error += std::abs(offset(i, e) - positions(3 * j + i, e));
-      weighted_error += (base + j + 1) * row_error;
-    }
+    starts.middleCols<3>(3 * s) = start;
     for (int e = 0; e < 3; ++e) {
       const auto state = start.col(e);
       effort += b * d.col(e).squaredNorm() + 2.0 * d.col(e).dot(input_sum * state) +
@@ -89,6 +168,20 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
     }
     start = (phi_block * start).eval();
   }
+  // Per-row offsets P_ref - x_ss,p and sample offsets j + 1 of the stacked rows.
+  alignas(32) double row_offset[3][3 * b];
+  alignas(32) double row_sample[3 * b];
+  for (int j = 0; j < b; ++j)
+    for (int i = 0; i < 3; ++i) {
+      row_sample[3 * j + i] = j + 1;
+      for (int e = 0; e < 3; ++e) row_offset[e][3 * j + i] = offset(i, e);
+    }
+  static const bool use_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const double weighted_error =
+      use_avx2 ? itae_sum_avx2(stacked_positions.data(), starts.data(), &row_offset[0][0],
+                               row_sample, blocks)
+               : itae_sum_generic(stacked_positions.data(), starts.data(), &row_offset[0][0],
+                                  row_sample, blocks);
   return {weighted_error * dt * dt, effort * dt};
 }
 
