@@ -12,7 +12,8 @@
 // linear frequency sweep 0.2 -> 3 Hz, then a doublet. Sensors: white noise
 // and a structural vibration (sinusoid at the rotor frequency, random phase
 // per channel) on every measured channel; the recorded commands are exact.
-// All levels (per unit `noise`) are in README.md and in each file's header.
+// All levels (per unit `noise`) are in README.md and in the generator.json
+// written next to the records; each record names its settings in its header.
 #include <cstdint>
 #include <vector>
 
