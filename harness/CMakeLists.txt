@@ -15,13 +15,17 @@ add_library(optbench_harness STATIC
   run_command.cpp
   stats.cpp
   report.cpp
-  report_command.cpp)
+  report_command.cpp
+  paper_common.cpp
+  robustness_command.cpp
+  paper_command.cpp)
 target_compile_definitions(optbench_harness PRIVATE
   OPTBENCH_VERSION="${PROJECT_VERSION}"
   OPTBENCH_GIT_COMMIT="${OPTBENCH_GIT_COMMIT}"
   OPTBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 # The report finds scripts/report.py in the source tree.
 target_compile_definitions(optbench_harness PRIVATE OPTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(optbench_harness PUBLIC optbench_heli_flight)
 target_link_libraries(optbench_harness PUBLIC optbench_optimizers optbench_problems
   CLI11::CLI11 TBB::tbb PRIVATE optbench_warnings)
 

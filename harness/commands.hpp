@@ -23,5 +23,7 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch);
 void add_run_command(CLI::App& app, Dispatch& dispatch);
 void add_export_command(CLI::App& app, Dispatch& dispatch);
 void add_report_command(CLI::App& app, Dispatch& dispatch);
+void add_robustness_command(CLI::App& app, Dispatch& dispatch);
+void add_paper_command(CLI::App& app, Dispatch& dispatch);
 
 }  // namespace optbench::cli

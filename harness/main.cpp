@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   optbench::cli::add_run_command(app, dispatch);
   optbench::cli::add_export_command(app, dispatch);
   optbench::cli::add_report_command(app, dispatch);
+  optbench::cli::add_robustness_command(app, dispatch);
+  optbench::cli::add_paper_command(app, dispatch);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

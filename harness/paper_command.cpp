@@ -64,7 +64,7 @@ void write_steps(const fs::path& dir, const std::map<std::string, HoverDesign>& 
       ref(axis) = 1.0;  // 1 m, or 1 rad of heading
       const auto trace = heli::flight::simulate_step(loop, ref, 20.0, 0.01);
       for (Eigen::Index k = 0; k < trace.outputs.rows(); k += 2) {
-        traces << label << "," << axes[axis] << "," << k * trace.dt;
+        traces << label << "," << axes[axis] << "," << static_cast<double>(k) * trace.dt;
         for (int c = 0; c < 3; ++c) traces << "," << trace.outputs(k, c);
         traces << "," << trace.outputs(k, heli::flight::output_state + heli::State::psi);
         for (int c = 0; c < 4; ++c) traces << "," << trace.outputs(k, heli::flight::output_input + c);
