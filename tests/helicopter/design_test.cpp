@@ -127,7 +127,8 @@ TEST(Fitness, InvariantToCommonShiftOfEachLoopsExponents) {
   const FitnessEvaluator evaluator(model);
   Rng rng(3);
   int compared = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  // About one random point in seven gives a stable loop (and a non-penalty F).
+  for (int trial = 0; trial < 200; ++trial) {
     Eigen::VectorXd z(8);
     for (int i = 0; i < 8; ++i) z(i) = rng.uniform(-1.0, 3.0);
     const double shift = rng.uniform(-1.0, 1.0);
