@@ -135,10 +135,10 @@ void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
   auto* cmd = app.add_subcommand("evaluate", "Evaluate one candidate (helicopter: show the design)");
   cmd->add_option("--problem", opts->problem, "problem name (default helicopter)");
   cmd->add_option("--problem-options", opts->problem_options, "problem options as JSON");
-  auto* x = cmd->add_option("--x", opts->x, "decision vector, comma separated (z1,...,z8)");
-  auto* w = cmd->add_option("--weights", opts->weights,
+  auto* x_option = cmd->add_option("--x", opts->x, "decision vector, comma separated (z1,...,z8)");
+  auto* weights_option = cmd->add_option("--weights", opts->weights,
                             "helicopter only: raw weights n1,...,n8 (n = 10^z)");
-  x->excludes(w);
+  x_option->excludes(weights_option);
   cmd->add_option("--model", opts->model, "helicopter only: model file (JSON)");
   cmd->callback([opts, &dispatch] {
     dispatch.action = [opts] {
