@@ -8,9 +8,11 @@
 #   OPTBENCH_ASAN_DIR=/tmp/asan scripts/sanitize.sh
 #   OPTBENCH_ASAN_FILTER='^(core|harness)' scripts/sanitize.sh   # ctest -R subset
 #
-# -O1 keeps the instrumented build and its run short enough for CI (2 cores);
-# tests that only repeat a heavy optimisation already covered at -O1 by a
-# cheaper test may be excluded with OPTBENCH_ASAN_EXCLUDE (ctest -E).
+# Warnings are not errors here: the Release build of scripts/test.sh checks
+# them, and GCC warns spuriously under -fsanitize. -O1 keeps the instrumented
+# build and its run short enough for CI (2 cores); tests that only repeat a
+# heavy optimisation covered by a cheaper test may be excluded with
+# OPTBENCH_ASAN_EXCLUDE (ctest -E).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${OPTBENCH_ASAN_DIR:-build/asan}
@@ -19,7 +21,7 @@ started=$(date +%s)
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DOPTBENCH_SANITIZE=ON \
-  -DOPTBENCH_BUILD_BENCH=OFF -DOPTBENCH_WERROR=ON >/dev/null
+  -DOPTBENCH_BUILD_BENCH=OFF -DOPTBENCH_WERROR=OFF >/dev/null
 cmake --build "$build_dir" -j"$jobs"
 built=$(date +%s)
 

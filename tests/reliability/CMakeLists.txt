@@ -2,7 +2,8 @@
 optbench_test(reliability_tests
   fault_injection_test.cpp
   crash_safety_test.cpp
-  numerical_robustness_test.cpp)
+  numerical_robustness_test.cpp
+  parallel_determinism_test.cpp)
 target_link_libraries(reliability_tests PRIVATE optbench_control)
 # The helicopter design chain (issue 3) once its library exists.
 if(TARGET optbench_helicopter)
