@@ -148,8 +148,12 @@ TEST(FaultInjection, RunFileHoldsNoNonFiniteNumber) {
       record.optimizer_effective_json = "{}";
   const json document = run_record_to_json(record);
   const std::string text = document.dump();
-  // nlohmann writes NaN and infinities as null.
-  EXPECT_EQ(text.find("null"), std::string::npos) << text.substr(0, 400);
+  // nlohmann writes NaN and infinities as null; the only null allowed is an
+  // absent iteration limit in "budget".
+  json numbers = document;
+  numbers.erase("budget");
+  const std::string number_text = numbers.dump();
+  EXPECT_EQ(number_text.find("null"), std::string::npos) << number_text.substr(0, 400);
   const RunRecord back = run_record_from_json(json::parse(text));
   EXPECT_EQ(back.failed_evaluations, out.result.failed_evaluations);
   EXPECT_EQ(back.first_failure, out.result.first_failure);
