@@ -140,8 +140,8 @@ void write_flight(const fs::path& dir, const std::map<std::string, HoverDesign>&
         legs << label << "," << condition << "," << e.name << "," << e.start << "," << e.end << ","
              << e.rms << "," << e.max << "," << e.heading_rms_deg << "," << e.heading_max_deg
              << "\n";
-      if (label != "best" || std::string(condition) != "noise+gust") continue;
-      auto trace = open_csv(dir / "flight_trace.csv");  // 10 Hz is enough to plot
+      if (std::string(condition) != "noise+gust") continue;
+      auto trace = open_csv(dir / ("flight_trace_" + label + ".csv"));  // 10 Hz is enough to plot
       for (std::size_t j = 0; j < log.columns.size(); ++j) trace << (j ? "," : "") << log.columns[j];
       trace << "\n";
       const auto stride = static_cast<Eigen::Index>(std::lround(0.1 / c.dt));

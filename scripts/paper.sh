@@ -5,7 +5,8 @@
 #   bash scripts/paper.sh            # full: 30 runs per optimiser, 1000 MC samples
 #   bash scripts/paper.sh --quick    # smoke test: 4 runs, 100 samples (not for the README)
 #
-# Environment: OPTBENCH_BUILD (build folder, default ./build-paper),
+# Environment: OPTBENCH_BUILD (build folder, default ./build-paper), OPTBENCH_BIN
+# (use this optbench binary instead of building one),
 # PAPER_WORK (raw run files, default /tmp/optbench-paper; not committed),
 # JOBS (build parallelism, default 2).
 set -euo pipefail
@@ -17,9 +18,13 @@ OUT=$ROOT/results/paper
 QUICK=0
 [[ "${1:-}" == "--quick" ]] && QUICK=1
 
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$BUILD" -j"${JOBS:-2}" --target optbench >/dev/null
-OPTBENCH=$BUILD/harness/optbench
+if [[ -n "${OPTBENCH_BIN:-}" ]]; then
+  OPTBENCH=$OPTBENCH_BIN  # an already built optbench (skips the build)
+else
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$BUILD" -j"${JOBS:-2}" --target optbench >/dev/null
+  OPTBENCH=$BUILD/harness/optbench
+fi
 
 mkdir -p "$WORK" "$OUT/data"
 SUITE=$ROOT/suites/paper-fig8.json

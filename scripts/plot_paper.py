@@ -152,47 +152,59 @@ def fig10(chosen_rho):
 
 # ---------------------------------------------------------------- Figs. 11-13
 def flight():
-    tr = rows("flight_trace.csv")
-    col = lambda k: np.array([num(r[k]) for r in tr])  # noqa: E731
-    t = col("t")
+    traces = {d: rows(f"flight_trace_{d}.csv") for d in ("best", "baseline")}
+    cols = {d: (lambda k, d=d: np.array([num(r[k]) for r in traces[d]])) for d in traces}
+    styles = {"best": ("tab:blue", "tuned"), "baseline": ("tab:orange", "baseline")}
     fig = plt.figure(figsize=(9, 7))
     ax = fig.add_subplot(projection="3d")
-    ax.plot(col("north_ref"), col("east_ref"), -col("down_ref"), "k--", label="reference")
-    ax.plot(col("north"), col("east"), -col("down"), "tab:blue", lw=1, label="flown (true position)")
+    c = cols["best"]
+    ax.plot(c("north_ref"), c("east_ref"), -c("down_ref"), "k--", lw=2, label="reference")
+    for d, (color, name) in styles.items():
+        c = cols[d]
+        ax.plot(c("north"), c("east"), -c("down"), color=color, lw=1, label=f"flown, {name} (true position)")
     marks = {"A": (0, 0, 0), "B": (20, 0, 10), "C": (20, 20, 10), "D": (0, 20, 10),
              "E": (0, 20, 5), "F": (0, 0, 5)}
     for name, (n, e, h) in marks.items():
         ax.text(n, e, h + 0.6, name, fontsize=11, weight="bold")
-    ax.set(title="Fig. 11: simulated flight test, 3D trajectory (NED; height = −down)",
+    ax.set(title="Fig. 11: simulated flight test, 3D trajectory (NED; height = −down)\nGPS noise + turbulence",
            xlabel="north (m)", ylabel="east (m)", zlabel="height (m)")
     ax.legend()
     save(fig, "fig11_trajectory.png")
 
-    fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
     deg = 180 / math.pi
-    axes[0].plot(t, col("phi") * deg, label="φ roll")
-    axes[0].plot(t, col("theta") * deg, label="θ pitch")
-    axes[0].set(ylabel="angle (deg)", title="Fig. 12: attitude angles in the simulated flight test")
-    axes[1].plot(t, col("psi") * deg, label="ψ yaw")
-    axes[1].plot(t, col("yaw_ref") * deg, "k--", label="ψ_r yaw reference")
-    axes[1].set(ylabel="heading (deg)")
-    axes[2].plot(t, col("gust_u"), label="gust u_g")
-    axes[2].plot(t, col("gust_v"), label="gust v_g")
-    axes[2].plot(t, col("gust_w"), label="gust w_g")
-    axes[2].set(ylabel="gust (m/s)", xlabel="time (s)", title="body-axis turbulence (input)")
+    fig, axes = plt.subplots(4, 1, figsize=(11, 11), sharex=True)
+    for ax, d in zip(axes[:2], ("best", "baseline")):
+        c = cols[d]
+        ax.plot(c("t"), c("phi") * deg, label="φ roll")
+        ax.plot(c("t"), c("theta") * deg, label="θ pitch")
+        ax.set(ylabel="angle (deg)", title=f"Fig. 12: attitude angles, {styles[d][1]} controller")
+    for d, (color, name) in styles.items():
+        c = cols[d]
+        axes[2].plot(c("t"), c("psi") * deg, color=color, lw=1, label=f"ψ yaw, {name}")
+    c = cols["best"]
+    axes[2].plot(c("t"), c("yaw_ref") * deg, "k--", label="ψ_r yaw reference")
+    axes[2].set(ylabel="heading (deg)", title="heading against its reference")
+    for k in ("gust_u", "gust_v", "gust_w"):
+        axes[3].plot(c("t"), c(k), label=k.replace("gust_", "gust ") + "_g")
+    axes[3].set(ylabel="gust (m/s)", xlabel="time (s)", title="body-axis turbulence (input, same for both)")
     for a in axes:
         a.grid(alpha=0.3)
         a.legend(fontsize=8, loc="upper left")
     save(fig, "fig12_attitude.png")
 
-    fig, ax = plt.subplots(figsize=(11, 4.5))
-    for k, name in (("u", "u (forward)"), ("v", "v (right)"), ("w", "w (down)")):
-        ax.plot(t, col(k), label=name)
-    ax.set(title="Fig. 13: body velocities in the simulated flight test", xlabel="time (s)",
-           ylabel="velocity (m/s)")
-    ax.grid(alpha=0.3)
-    ax.legend()
+    fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    for ax, d in zip(axes, ("best", "baseline")):
+        c = cols[d]
+        for k, name in (("u", "u (forward)"), ("v", "v (right)"), ("w", "w (down)")):
+            ax.plot(c("t"), c(k), label=name)
+        ax.set(title=f"Fig. 13: body velocities, {styles[d][1]} controller", ylabel="velocity (m/s)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+    axes[1].set(xlabel="time (s)")
     save(fig, "fig13_velocities.png")
+    return {d: {"max_tilt_deg": float(max(np.max(np.abs(cols[d]("phi"))), np.max(np.abs(cols[d]("theta")))) * deg),
+                "rms_tilt_deg": float(np.sqrt(np.mean(cols[d]("phi") ** 2 + cols[d]("theta") ** 2)) * deg)}
+            for d in traces}
 
 
 # ---------------------------------------------------------------- robustness
@@ -244,11 +256,9 @@ def verdict(row, x, y):
     return f"no significant difference (Holm p = {fmt(p, 2)}, A12 = {row['a12']:.2f})"
 
 
-def readme(gaps, js):
+def readme(gaps, js, tilt):
     md = []
     w = md.append
-    suite = json.load(open(os.path.join(DATA, "suite.json"))) if os.path.exists(
-        os.path.join(DATA, "suite.json")) else None
     finals = rows("fig8_final.csv")
     tests = rows("fig8_tests.csv")
     best = rows("fig8_best.csv")[0]
@@ -354,7 +364,18 @@ def readme(gaps, js):
     w("\nThe paper claims better overshoot, rise time and settling time for the tuned controller. Here the tuned "
       f"controller is better in overshoot on {better['overshoot_percent']}/{total} steps, in rise time on "
       f"{better['rise_time_s']}/{total}, in settling time on {better['settling_time_s']}/{total}. Decoupling: "
-      "see the cross-axis columns (a position step moves the other axes by the amounts shown).\n")
+      "see the cross-axis columns (a position step moves the other axes by the amounts shown).")
+    cross = {d: max(num(r["peak_cross_heading_rad"]) for r in metrics if r["design"] == d) for d in ("best", "baseline")}
+    crossp = {d: max(num(r["peak_cross_position_m"]) for r in metrics if r["design"] == d) for d in ("best", "baseline")}
+    w(f"Largest heading disturbance caused by a 1 m position step: tuned {cross['best']:.3g} rad, baseline "
+      f"{cross['baseline']:.3g} rad; largest cross-axis position excursion: tuned {crossp['best']:.3g} m, "
+      f"baseline {crossp['baseline']:.3g} m. F contains no heading term (ψ_r = 0 in all three experiments "
+      "and ψ enters only through the control effort), so the optimiser is free to give heading "
+      f"regulation up: the tuned weighting has z3 (the ψ integrator weight) = {num(best['z3']):.3f}"
+      + (" (the lower edge of the box)" if num(best["z3"]) <= -2 + 1e-6 else "") + ". The "
+      "paper's decoupling claim therefore holds for the position axes and is "
+      + ("weaker" if cross["best"] > cross["baseline"] else "not weaker")
+      + " for heading with the tuned weights than with the baseline.\n")
 
     # Fig. 10
     w("## Fig. 10: loop transfer recovery\n")
@@ -368,8 +389,29 @@ def readme(gaps, js):
         w(f"| {fmt(rb['rho'])} | {fmt(rb['gap_db'], 3)} | {fmt(rb['gap_low_db'], 3)} | {fmt(rh['gap_db'], 3)} | "
           f"{fmt(rh['gap_low_db'], 3)} | {rb['closed_loop_stable']}/{rh['closed_loop_stable']} |")
     chosen = next(r for r in gaps["best"] if abs(num(r["rho"]) - rho) <= 1e-9 * rho)
-    w(f"\nChosen ρ = {rho:g} (`scripts/paper.sh`, `--rho`): gap {fmt(chosen['gap_db'], 3)} dB overall and "
-      f"{fmt(chosen['gap_low_db'], 3)} dB below 1 rad/s for the tuned design. RHO_REASON\n")
+    first_3db = next((r for r in gaps["best"] if num(r["gap_low_db"]) <= 3.0), None)
+    rule = ("the smallest decade at which the gap below 1 rad/s (where the integral action and "
+            "tracking live) is under 3 dB" +
+            (f", which here is ρ = {num(first_3db['rho']):g}" if first_3db else ", but no decade reaches it") +
+            ("" if first_3db and abs(num(first_3db["rho"]) - rho) <= 1e-9 * rho else
+             " (**the chosen ρ is not that decade**: rerun with `--rho`)"))
+    w(f"\nChosen ρ = {rho:g} (`optbench paper figures --rho`, default of `optbench robustness`): gap "
+      f"{fmt(chosen['gap_db'], 3)} dB overall and {fmt(chosen['gap_low_db'], 3)} dB below 1 rad/s for the "
+      f"tuned design. The rule: {rule}. Larger ρ keeps closing the low-frequency gap (table), but it "
+      "widens the Kalman filter's bandwidth, so more attitude-sensor noise reaches the rotor inputs "
+      "(a design argument; we did not measure the noise trade-off per ρ). The overall gap stays large at "
+      "every ρ because the two loops differ above crossover: the target loop K(sI−Ā)⁻¹B̄ rolls off at "
+      "−20 dB/decade, the LQG loop much faster (the plant's relative degree), which is harmless and "
+      "expected, and is why the recovery is judged on the low band. As the spec predicts for this model, "
+      f"recovery is slow: the low-band gap falls by {fmt(num(gaps['best'][-2]['gap_low_db']) - num(gaps['best'][-1]['gap_low_db']), 2)} dB "
+      f"over the last decade (ρ = {num(gaps['best'][-2]['rho']):g} to {num(gaps['best'][-1]['rho']):g}).\n")
+    low = [num(r["gap_low_db"]) for r in gaps["best"]]
+    monotone = all(b < a for a, b in zip(low, low[1:]))
+    w("The paper's claim \"as ρ increases, the three singular values are close to each other finally\" "
+      "reads as recovery of the target loop: here the low-frequency gap "
+      + ("shrinks monotonically with ρ (table), so the trend holds" if monotone else
+         "does **not** shrink monotonically with ρ (table)")
+      + f"; the smallest gap below 1 rad/s over the sweep is {fmt(min(low), 3)} dB, so recovery is never exact.\n")
 
     # Flight
     w("## Figs. 11-13: simulated flight test\n")
@@ -391,13 +433,17 @@ def readme(gaps, js):
       f"L_w = {cond['turbulence_length_vertical_m']} m, transport speed {cond['turbulence_airspeed_m_s']} m/s), "
       "entering through the velocity derivatives (forces depend on airspeed, x_vel − gust). Seed "
       f"{cond['seed']}.\n")
-    w("Tracking error ‖p − P_ref‖ (m, true position) and heading error per leg, tuned controller, noise + gust:\n")
+    w("Tracking error ‖p − P_ref‖ (m, true position) and heading error per leg, noise + gust "
+      "(tuned / baseline):\n")
     w("| leg | t (s) | RMS (m) | max (m) | heading RMS (deg) | heading max (deg) |")
     w("|---|---|---|---|---|---|")
     for r in legs:
         if r["design"] == "best" and r["condition"] == "noise+gust":
-            w(f"| {r['leg']} | {fmt(r['start_s'], 3)}-{fmt(r['end_s'], 3)} | {fmt(r['rms_m'], 3)} | "
-              f"{fmt(r['max_m'], 3)} | {fmt(r['heading_rms_deg'], 3)} | {fmt(r['heading_max_deg'], 3)} |")
+            h = next(x for x in legs if x["design"] == "baseline" and x["condition"] == "noise+gust"
+                     and x["leg"] == r["leg"])
+            w(f"| {r['leg']} | {fmt(r['start_s'], 3)}-{fmt(r['end_s'], 3)} | {fmt(r['rms_m'], 3)} / {fmt(h['rms_m'], 3)} | "
+              f"{fmt(r['max_m'], 3)} / {fmt(h['max_m'], 3)} | {fmt(r['heading_rms_deg'], 3)} / {fmt(h['heading_rms_deg'], 3)} | "
+              f"{fmt(r['heading_max_deg'], 3)} / {fmt(h['heading_max_deg'], 3)} |")
     w("\nWhole mission, RMS of the per-sample 3D error (m) / worst error (m):\n")
     w("| design | ideal (no noise, no gust) | noise | noise + gust |")
     w("|---|---|---|---|")
@@ -409,6 +455,20 @@ def readme(gaps, js):
             rms = math.sqrt(sum(num(r["rms_m"]) ** 2 * t for r, t in zip(rs, dur)) / max(1e-12, sum(dur)))
             cells.append(f"{fmt(rms, 3)} / {fmt(max(num(r['max_m']) for r in rs), 3)}")
         w(f"| {d} | " + " | ".join(cells) + " |")
+    w("\nAttitude during the noisy, gusty flight (from `data/flight_trace_*.csv`): tuned controller "
+      f"max |φ|, |θ| = {tilt['best']['max_tilt_deg']:.1f}°, RMS tilt {tilt['best']['rms_tilt_deg']:.1f}°; "
+      f"baseline max {tilt['baseline']['max_tilt_deg']:.1f}°, RMS {tilt['baseline']['rms_tilt_deg']:.1f}°.")
+    if tilt["best"]["max_tilt_deg"] > 30:
+        w("**The tuned controller is not flyable with 1 m GPS noise**: its attitude swings far beyond the "
+          "small-angle range where the linear model means anything (so its trajectory above is only the "
+          "linear model's answer, not a prediction of a real flight). The fitness F rewards fast, "
+          "aggressive position loops (components of the best z on the box edges: "
+          + (", ".join(f"z{i} = {num(best[f'z{i}']):g}" for i in range(1, 9)
+                       if abs(abs(num(best[f"z{i}"]) - 1) - 3) < 1e-3) or "none")
+          + ") and never sees sensor noise, so the optimiser buys step-response speed with noise "
+          "gain. The paper's flight test used a controller from the same kind of fitness; with a GPS of "
+          "1 m accuracy, ours shows the same fitness would need a noise or bandwidth term, or filtered "
+          "position feedback, before the tuned weights could fly.")
     w("\n(The whole-mission RMS weights each leg's RMS by its duration.) Most of the error on the moving legs "
       "is the lag of a pure LQI servo behind a ramp reference (no feed-forward, as in the paper), visible in "
       "the ideal column; noise and gusts add to it.\n")
@@ -447,7 +507,7 @@ def readme(gaps, js):
     w("- `data/fig8_*.csv`: per-iteration and per-evaluation quartiles, final values, tests, best weighting "
       "(the raw run files stay in `$PAPER_WORK`, default `/tmp/optbench-paper`).\n"
       "- `data/fig9_steps.csv`, `data/fig9_metrics.csv`; `data/fig10_singular_values.csv`, "
-      "`data/fig10_recovery_gap.csv`; `data/margins.csv`; `data/flight_trace.csv` (10 Hz), "
+      "`data/fig10_recovery_gap.csv`; `data/margins.csv`; `data/flight_trace_best.csv`, `data/flight_trace_baseline.csv` (10 Hz, noise + gust), "
       "`data/flight_legs.csv`, `data/flight_mission.csv`, `data/flight_conditions.json`; "
       "`data/robustness_*.json`, `data/mc_*.csv`.\n")
     open(os.path.join(OUT, "README.md"), "w").write("\n".join(md) + "\n")
@@ -458,9 +518,9 @@ def main():
     fig9()
     chosen = json.load(open(os.path.join(DATA, "robustness_best.json")))["rho"]
     gaps = fig10(chosen)
-    flight()
+    tilt = flight()
     js = robustness()
-    readme(gaps, js)
+    readme(gaps, js, tilt)
     print("figures written to", OUT)
 
 
