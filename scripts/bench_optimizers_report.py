@@ -12,7 +12,7 @@ for b in data["benchmarks"]:
 
 def ns(name):
     b = rows.get(name)
-    return None if b is None else b["ns_per_eval"] * 1e9
+    return None if b is None else b["ns_per_eval"]
 
 pairs = [("abc", "BM_optbench_abc", "BM_pagmo_bee_colony", "bee_colony"),
          ("de", "BM_optbench_de", "BM_pagmo_de", "de (rand/1/bin)"),
@@ -51,10 +51,16 @@ for name in sorted(rows):
     if name.startswith("BM_batch20"):
         b = rows[name]
         parts = name.split("/")
-        print("| %s | %s | %.0f |" % (parts[0].replace("BM_batch20_", ""), parts[1], b["ns_per_eval"] * 1e9))
+        print("| %s | %s | %.0f |" % (parts[0].replace("BM_batch20_", ""), parts[1], b["ns_per_eval"]))
 print("\n- `cheap_serial` forbids the parallel path; `cheap_parallel_allowed` lets the")
 print("  evaluator decide: with Sphere-30 (~20 ns) one chunk would hold the whole")
 print("  batch, so it stays on the calling thread and costs the same.")
+one = rows.get("BM_batch20_expensive/1/real_time")
+two = rows.get("BM_batch20_expensive/2/real_time")
 print("- `expensive` is ~25 us of arithmetic per evaluation; with 2 threads the batch")
-print("  is split in chunks of ~50 us of work. Its speed-up is only visible when the")
-print("  machine's second core is free (see the load average above).")
+print("  is split in chunks of ~50 us of work.")
+if one and two:
+    print("  Measured speed-up 1 -> 2 threads: %.2fx (wall time). A speed-up needs a free"
+          % (one["ns_per_eval"] / two["ns_per_eval"]))
+    print("  second core: with the load average above 2 (other processes on both cores)")
+    print("  this figure says nothing about scaling; rerun on an idle machine.")
