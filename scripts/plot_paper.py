@@ -305,7 +305,11 @@ def readme(gaps, js, tilt):
     for r in per_iter:
         evals_per_iter[r["optimizer"]].append((int(r["iteration"]), num(r["median_evaluations"])))
     w("\nEvaluations one iteration costs (median over runs, at the last common iteration): " +
-      ", ".join(f"{k}: {v[-1][1] / v[-1][0]:.1f}" for k, v in sorted(evals_per_iter.items())) + ".\n")
+      ", ".join(f"{k}: {v[-1][1] / v[-1][0]:.1f}" for k, v in sorted(evals_per_iter.items())) + ". "
+      "ABC's colony of 20 is 10 employed + 10 onlooker bees on SN = 10 food sources (Karaboga's "
+      "convention, `optimizers/abc`), so a cycle costs 20 evaluations plus scouts, about one GA "
+      "generation: here the per-iteration and per-evaluation comparisons nearly coincide (an ABC with 20 "
+      "food sources would spend twice as much per cycle).\n")
     w("Mann–Whitney U (two-sided), Vargha–Delaney A12 = P(row optimiser ends lower), Holm over "
       "the 6 pairs at each budget:\n")
     w("| unit | at | pair | medians | U | Holm p | A12 | effect |")
@@ -389,12 +393,17 @@ def readme(gaps, js, tilt):
         w(f"| {fmt(rb['rho'])} | {fmt(rb['gap_db'], 3)} | {fmt(rb['gap_low_db'], 3)} | {fmt(rh['gap_db'], 3)} | "
           f"{fmt(rh['gap_low_db'], 3)} | {rb['closed_loop_stable']}/{rh['closed_loop_stable']} |")
     chosen = next(r for r in gaps["best"] if abs(num(r["rho"]) - rho) <= 1e-9 * rho)
-    first_3db = next((r for r in gaps["best"] if num(r["gap_low_db"]) <= 3.0), None)
-    rule = ("the smallest decade at which the gap below 1 rad/s (where the integral action and "
-            "tracking live) is under 3 dB" +
-            (f", which here is ρ = {num(first_3db['rho']):g}" if first_3db else ", but no decade reaches it") +
-            ("" if first_3db and abs(num(first_3db["rho"]) - rho) <= 1e-9 * rho else
-             " (**the chosen ρ is not that decade**: rerun with `--rho`)"))
+    def first_under_3db(design):
+        return next((num(r["rho"]) for r in gaps[design] if num(r["gap_low_db"]) <= 3.0), None)
+    base_3db, tuned_3db = first_under_3db("baseline"), first_under_3db("best")
+    rule = ("the smallest decade at which the baseline design's gap below 1 rad/s (where the integral "
+            "action and tracking live) is under 3 dB, fixed before the tuned weights were known" +
+            (f"; that decade is ρ = {base_3db:g}" if base_3db else "; no decade reaches it") +
+            ("" if base_3db and abs(base_3db - rho) <= 1e-9 * rho else
+             " (**the chosen ρ is not that decade**: rerun with `--rho`)") +
+            (f". The tuned design needs ρ = {tuned_3db:g} for the same 3 dB" if tuned_3db else
+             ". The tuned design does not reach 3 dB in the sweep") +
+            "; we kept one ρ for both so that the comparison changes only the weights")
     w(f"\nChosen ρ = {rho:g} (`optbench paper figures --rho`, default of `optbench robustness`): gap "
       f"{fmt(chosen['gap_db'], 3)} dB overall and {fmt(chosen['gap_low_db'], 3)} dB below 1 rad/s for the "
       f"tuned design. The rule: {rule}. Larger ρ keeps closing the low-frequency gap (table), but it "
@@ -469,6 +478,15 @@ def readme(gaps, js, tilt):
           "gain. The paper's flight test used a controller from the same kind of fitness; with a GPS of "
           "1 m accuracy, ours shows the same fitness would need a noise or bandwidth term, or filtered "
           "position feedback, before the tuned weights could fly.")
+    diverged = [(r["design"], r["condition"]) for r in legs if num(r["max_m"]) > 100]
+    if diverged:
+        w("**Diverged flights** (error above 100 m on some leg): " +
+          ", ".join(sorted({f"{d} under {c}" for d, c in diverged})) +
+          ". The loop is linear except for the heading rotation R(ψ) in the kinematics and the "
+          "conversion unit, and the closed loop's linear part is stable (Monte Carlo and margins), so a "
+          "divergence can only come from that nonlinearity at the heading errors of tens of degrees seen "
+          "above; we did not isolate it further. It happens for some noise realisations only (the noise "
+          "and noise+gust runs draw different sequences from the same seed).")
     w("\n(The whole-mission RMS weights each leg's RMS by its duration.) Most of the error on the moving legs "
       "is the lag of a pure LQI servo behind a ramp reference (no feed-forward, as in the paper), visible in "
       "the ideal column; noise and gusts add to it.\n")
@@ -476,7 +494,8 @@ def readme(gaps, js, tilt):
     # Robustness
     w("## Beyond the paper: robustness\n")
     w("Loop-at-a-time margins at the plant input (one of lat/lon/ped broken, the other two closed): gain "
-      "margins as the factor range (lower, upper) in dB, phase margin in degrees; ∞ means no crossover.\n")
+      "margins as the factor range (lower, upper) in dB, phase margin in degrees; an upper ∞ / lower −∞ "
+      "means no phase crossover on that side (the loop tolerates any gain increase / decrease).\n")
     w("| design | loop | channel | GM upper (dB) | GM lower (dB) | PM (deg) | phase crossover (rad/s) | gain crossover (rad/s) |")
     w("|---|---|---|---|---|---|---|---|")
     for r in margins:
