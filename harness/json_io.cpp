@@ -13,7 +13,7 @@ namespace optbench {
 nlohmann::json parse_json_text(const std::string& field, const std::string& text) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw ConfigError(field + ": invalid JSON '" + text + "' (" + e.what() + ")");
   }
 }

@@ -223,7 +223,7 @@ Suite load_suite_file(const std::filesystem::path& path) {
   json document;
   try {
     document = json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw ConfigError("suite file '" + path.string() + "' is not valid JSON: " + e.what());
   }
   try {
