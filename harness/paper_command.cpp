@@ -63,7 +63,7 @@ void write_steps(const fs::path& dir, const std::map<std::string, HoverDesign>& 
       Eigen::Vector4d ref = Eigen::Vector4d::Zero();
       ref(axis) = 1.0;  // 1 m, or 1 rad of heading
       const auto trace = heli::flight::simulate_step(loop, ref, 20.0, 0.01);
-      for (Eigen::Index k = 0; k < trace.outputs.rows(); k += 2) {
+      for (Eigen::Index k = 0; k < trace.outputs.rows(); k += 5) {  // 20 Hz to plot
         traces << label << "," << axes[axis] << "," << static_cast<double>(k) * trace.dt;
         for (int c = 0; c < 3; ++c) traces << "," << trace.outputs(k, c);
         traces << "," << trace.outputs(k, heli::flight::output_state + heli::State::psi);

@@ -37,7 +37,10 @@ void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
       "robustness", "Margins at the plant input and a model-uncertainty Monte Carlo (JSON)");
   cmd->add_option("--model", opts->model_file,
                   "helicopter model file (optbench-helicopter-model/1); default: Mettler R-50");
-  cmd->add_option("--x", opts->z, "decision vector z1..z8 (n_i = 10^z_i)")->required()->expected(8);
+  cmd->add_option("--x", opts->z, "decision vector z1..z8 (n_i = 10^z_i), spaces or commas")
+      ->required()
+      ->expected(8)
+      ->delimiter(',');
   cmd->add_option("--rho", opts->rho, "Kalman filter weight Q_f = rho I (LTR)");
   cmd->add_option("--samples", opts->samples, "Monte Carlo samples");
   cmd->add_option("--spread", opts->spread, "each parameter scaled by 1 + U(-spread, spread)");
