@@ -113,20 +113,29 @@ Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& 
   if (observer_stop_) return 0;
   using Clock = std::chrono::steady_clock;
   FailureNote failures;
-  if (n > 0) {
-    // Until the cost is known, and whenever one chunk would hold the whole
-    // batch, evaluate on this thread: a cheap batch pays no scheduling cost.
+  Eigen::Index first = 0;
+  if (n > 0 && seconds_per_evaluation_ < 0.0) {
+    // The cost is not known yet: time the first candidate alone, on this
+    // thread, so that even the very first batch can be split sensibly.
+    const auto t0 = Clock::now();
+    evaluate_range(candidates, 0, 1, values, failures);
+    seconds_per_evaluation_ = std::chrono::duration<double>(Clock::now() - t0).count();
+    first = 1;
+  }
+  const Eigen::Index rest = n - first;
+  if (rest > 0) {
+    // Whenever one chunk would hold the whole rest of the batch, evaluate on
+    // this thread: a cheap batch pays no scheduling cost.
     const double grain_estimate =
-        seconds_per_evaluation_ > 0.0
-            ? std::ceil(options_.target_chunk_seconds / seconds_per_evaluation_)
-            : static_cast<double>(n);
-    const bool go_parallel = options_.parallel && grain_estimate < static_cast<double>(n);
+        std::ceil(options_.target_chunk_seconds / std::max(seconds_per_evaluation_, 1e-12));
+    const bool go_parallel = options_.parallel && grain_estimate < static_cast<double>(rest);
     const auto start = Clock::now();
+    double measured = 0.0;
     if (go_parallel) {
       const auto grain = static_cast<std::size_t>(std::max(1.0, grain_estimate));
       std::atomic<std::int64_t> busy_ns{0};
       tbb::parallel_for(
-          tbb::blocked_range<Eigen::Index>(0, n, grain),
+          tbb::blocked_range<Eigen::Index>(first, n, grain),
           [&](const tbb::blocked_range<Eigen::Index>& r) {
             const auto t0 = Clock::now();
             evaluate_range(candidates, r.begin(), r.end() - r.begin(), values, failures);
@@ -134,15 +143,13 @@ Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& 
                            .count();
           },
           tbb::simple_partitioner());
-      const double measured = static_cast<double>(busy_ns.load()) * 1e-9 / static_cast<double>(n);
-      seconds_per_evaluation_ = 0.5 * seconds_per_evaluation_ + 0.5 * measured;
+      measured = static_cast<double>(busy_ns.load()) * 1e-9 / static_cast<double>(rest);
     } else {
-      evaluate_range(candidates, 0, n, values, failures);
-      const double measured =
-          std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(n);
-      seconds_per_evaluation_ =
-          seconds_per_evaluation_ < 0.0 ? measured : 0.5 * seconds_per_evaluation_ + 0.5 * measured;
+      evaluate_range(candidates, first, rest, values, failures);
+      measured =
+          std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(rest);
     }
+    seconds_per_evaluation_ = 0.5 * seconds_per_evaluation_ + 0.5 * measured;
   }
   // Bookkeeping and observers run in candidate order on this thread.
   std::sort(failures.noted.begin(), failures.noted.end());
