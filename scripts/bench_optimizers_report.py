@@ -62,5 +62,8 @@ print("  is split in chunks of ~50 us of work.")
 if one and two:
     print("  Measured speed-up 1 -> 2 threads: %.2fx (wall time). A speed-up needs a free"
           % (one["ns_per_eval"] / two["ns_per_eval"]))
-    print("  second core: with the load average above 2 (other processes on both cores)")
-    print("  this figure says nothing about scaling; rerun on an idle machine.")
+    if ctx.get("load_avg", [99])[0] > 2.0:
+        print("  second core: with the load average above 2 (other processes on both cores)")
+        print("  this figure says nothing about scaling; rerun on an idle machine.")
+    else:
+        print("  second core; the load average was below 2 for this run.")
