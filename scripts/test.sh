@@ -2,7 +2,7 @@
 # Sets up, builds (Release) and runs the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-OPTBENCH_SETUP_EXTRAS=1 scripts/setup.sh
+scripts/setup.sh  # pagmo and clang (bench, fuzzing) are not needed by the tests
 jobs=$(nproc)
 # Benchmarks are built and run by scripts/bench_*.sh, not by the test command.
 # Warnings are printed but not fatal: GCC 12 emits false positives from inside
