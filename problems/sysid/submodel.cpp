@@ -262,19 +262,26 @@ const Eigen::MatrixXd& SubModelCost::smoothed_outputs(std::size_t record) const 
   return prepared_.at(record).smoothed;
 }
 
+// The sub-model at parameters `model`, discretised for one record's sample
+// step: first-order hold on measured-signal inputs, zero-order hold on the
+// pilot's sticks.
+static DiscreteSystem discretise_sub_model(SubModel sub_model, const heli::Model& model, double step) {
+  Eigen::MatrixXd a, b;
+  build_system(sub_model, model, a, b);
+  std::vector<bool> foh;
+  for (const auto& src : layout_of(sub_model).inputs) foh.push_back(!src.pilot);
+  return discretise(a, b, step, foh);
+}
+
 // Calls sink(k, predicted_state) for k = 1..N-1; returns early (sink sees
 // nothing more) once the state diverges, reporting the first sample lost.
 template <class Sink>
 void SubModelCost::run(const VectorRef& x, std::size_t record, Sink&& sink) const {
   const Layout& l = layout_of(sub_model_);
   const Prepared& p = prepared_[record];
-  Eigen::MatrixXd a, b;
-  build_system(sub_model_, model_with(x), a, b);
-  std::vector<bool> foh;
-  for (const auto& src : l.inputs) foh.push_back(!src.pilot);
-  const DiscreteSystem d = discretise(a, b, p.step, foh);
+  const DiscreteSystem d = discretise_sub_model(sub_model_, model_with(x), p.step);
   const Eigen::Index n = p.smoothed.rows();
-  const auto states = a.rows();
+  const auto states = d.phi.rows();
   Eigen::VectorXd state = Eigen::VectorXd::Zero(states), next(states);
   auto reset_measured = [&](Eigen::Index k) {
     for (Eigen::Index s = 0; s < states; ++s) {
@@ -303,12 +310,8 @@ Eigen::Index SubModelCost::simulate_output_error(const VectorRef& x, std::size_t
                                                  Eigen::MatrixXd& predicted) const {
   const Layout& l = layout_of(sub_model_);
   const Prepared& p = prepared_[record];
-  Eigen::MatrixXd a, b;
-  build_system(sub_model_, model_with(x), a, b);
-  std::vector<bool> foh;
-  for (const auto& src : l.inputs) foh.push_back(!src.pilot);
-  const DiscreteSystem d = discretise(a, b, p.step, foh);
-  const Eigen::Index n = p.smoothed.rows(), states = a.rows();
+  const DiscreteSystem d = discretise_sub_model(sub_model_, model_with(x), p.step);
+  const Eigen::Index n = p.smoothed.rows(), states = d.phi.rows();
   const auto fitted = static_cast<Eigen::Index>(l.fitted_states.size());
   auto fitted_state = [&](Eigen::Index c) { return l.fitted_states[static_cast<std::size_t>(c)]; };
   auto fitted_channel = [&](Eigen::Index c) {
