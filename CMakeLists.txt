@@ -16,6 +16,18 @@ option(OPTBENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(OPTBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OPTBENCH_WERROR "Treat warnings as errors" OFF)
 
+# Instruction set of the whole build (the approach of GROMACS's GMX_SIMD):
+# AUTO builds for the best of AVX-512 / AVX2+FMA that both the compiler and
+# the configuring machine support, because optbench is built where it runs
+# and Eigen's fixed-size kernels (the helicopter fitness) are about twice as
+# fast with 256/512-bit vectors; NONE gives baseline x86-64 binaries that run
+# anywhere. One level for every translation unit: mixing levels would give
+# Eigen's inline templates two definitions (an ODR violation). Results are
+# bit-identical across thread counts at any level, not across levels.
+set(OPTBENCH_SIMD AUTO CACHE STRING "Instruction set: AUTO, AVX512, AVX2 or NONE")
+set_property(CACHE OPTBENCH_SIMD PROPERTY STRINGS AUTO AVX512 AVX2 NONE)
+include(cmake/simd.cmake)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

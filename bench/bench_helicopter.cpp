@@ -2,6 +2,8 @@
 // for a stable and an unstable design, and a colony batch through the
 // Evaluator at 1 and 2 threads. Regenerate results/helicopter-performance.md
 // with the command written there.
+#include <vector>
+
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -53,6 +55,32 @@ void BM_SingleUnstable(benchmark::State& state) {
   evaluate_single(state, unstable_point(), heli::Fitness::Outcome::unstable);
 }
 
+// Mean cost over a fixed sample of the whole box (an early generation: mostly
+// unstable loops, some stable ones, a few failed designs); the counters say
+// how the sample splits.
+void BM_SingleBoxSample(benchmark::State& state) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+  Rng rng(2024);
+  std::vector<Eigen::VectorXd> points;
+  int stable = 0, unstable = 0;
+  for (int k = 0; k < 64; ++k) {
+    Eigen::VectorXd z(8);
+    for (int i = 0; i < 8; ++i) z(i) = rng.uniform(-2.0, 4.0);
+    const auto outcome = problem().evaluate_details(z).outcome;
+    stable += outcome == heli::Fitness::Outcome::ok;
+    unstable += outcome == heli::Fitness::Outcome::unstable;
+    points.push_back(z);
+  }
+  std::size_t next = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(problem().evaluate(points[next]));
+    next = (next + 1) % points.size();
+  }
+  state.counters["stable_of_64"] = stable;
+  state.counters["unstable_of_64"] = unstable;
+  state.SetItemsProcessed(state.iterations());
+}
+
 Population colony(Eigen::Index size) {
   Rng rng(7);
   Population pop(8, size);
@@ -82,6 +110,7 @@ void BM_Batch(benchmark::State& state) {
 
 BENCHMARK(BM_SingleStable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SingleUnstable)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SingleBoxSample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Batch)->Args({1, 20})->Args({2, 20})->Args({1, 40})->Args({2, 40})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -22,7 +22,8 @@ add_library(optbench_harness STATIC
 target_compile_definitions(optbench_harness PRIVATE
   OPTBENCH_VERSION="${PROJECT_VERSION}"
   OPTBENCH_GIT_COMMIT="${OPTBENCH_GIT_COMMIT}"
-  OPTBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  OPTBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  OPTBENCH_SIMD_LEVEL="${OPTBENCH_SIMD_LEVEL}")
 # The report finds scripts/report.py in the source tree.
 target_compile_definitions(optbench_harness PRIVATE OPTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(optbench_harness PUBLIC optbench_heli_flight)

@@ -92,7 +92,7 @@ int evaluate_helicopter(const EvaluateOptions& o, const nlohmann::json& problem_
   }
 
   const heli::FitnessEvaluator evaluator(model, fitness_options);
-  const heli::Fitness fit = evaluator.evaluate(weights);
+  const heli::Fitness fit = evaluator.evaluate(weights, heli::FitnessDetail::with_eigenvalues);
   const heli::Design d = heli::design_controller(model, weights);
   nlohmann::json out{{"problem", "helicopter"},
                      {"model", {{"name", model.name}, {"file", model_path}}},

@@ -8,6 +8,9 @@
 #ifndef OPTBENCH_GIT_COMMIT
 #define OPTBENCH_GIT_COMMIT "unknown"
 #endif
+#ifndef OPTBENCH_SIMD_LEVEL
+#define OPTBENCH_SIMD_LEVEL "unknown"
+#endif
 #ifndef OPTBENCH_BUILD_TYPE
 #define OPTBENCH_BUILD_TYPE "unknown"
 #endif
@@ -30,7 +33,9 @@ nlohmann::json build_info() {
   return {{"version", OPTBENCH_VERSION},
           {"git_commit", OPTBENCH_GIT_COMMIT},
           {"compiler", compiler},
-          {"build_type", OPTBENCH_BUILD_TYPE}};
+          {"build_type", OPTBENCH_BUILD_TYPE},
+          // F may differ in the last bits between instruction sets (FMA).
+          {"instruction_set", OPTBENCH_SIMD_LEVEL}};
 }
 
 }  // namespace optbench

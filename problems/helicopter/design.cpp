@@ -115,6 +115,45 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   return true;
 }
 
+// The outer LQI of spec section 3 in closed form. Its design model is three
+// identical decoupled chains x_p' = p, p' = v, v' = a (one per NED axis) with
+// Q = q on x_p and R = r, so the 9-state Riccati equation splits into three
+// 3-state ones with a known solution: the symmetric root locus
+// 1 + (q/r) G(-s) G(s) = 0, G = 1/s^3, puts the optimal poles on the
+// 3rd-order Butterworth pattern of radius w = (q/r)^(1/6), i.e. the closed
+// loop s^3 + 2w s^2 + 2w^2 s + w^3 (Anderson & Moore, "Optimal Control:
+// Linear Quadratic Methods", 1990, section 5.4; Kailath, "Linear Systems",
+// 1980, on chains of integrators). Solving the six scalar Riccati equations
+// of the chain (x_p, p, v) for that gain gives
+//   P = r [2w^5 2w^4 w^3; 2w^4 3w^3 2w^2; w^3 2w^2 2w],  a = -(P_{v,:}/r) x.
+// Exact (no iteration), and the closed loop is stable for every finite w > 0.
+// The general solver is checked against it in tests/helicopter.
+// Returns false when the weights give no finite positive radius.
+bool outer_lqi_closed_form(double n_north, double n_east, double n_down, double input_weight,
+                           M9& p, M3x9& gain) {
+  p.setZero();
+  gain.setZero();
+  const double axis_weights[3] = {n_north, n_east, n_down};
+  // State order of x_bar_p = [p (0..2) v (3..5) x_p (6..8)].
+  for (int axis = 0; axis < 3; ++axis) {
+    const double w = std::pow(axis_weights[axis] / input_weight, 1.0 / 6.0);
+    const double r = input_weight;
+    const double w2 = w * w, w3 = w2 * w, w4 = w3 * w, w5 = w4 * w;
+    if (!(w > 0.0) || !std::isfinite(w5 * r) || !std::isfinite(w5)) return false;
+    const int ip = axis, iv = 3 + axis, ix = 6 + axis;
+    p(ix, ix) = 2.0 * r * w5;
+    p(ix, ip) = p(ip, ix) = 2.0 * r * w4;
+    p(ix, iv) = p(iv, ix) = r * w3;
+    p(ip, ip) = 3.0 * r * w3;
+    p(ip, iv) = p(iv, ip) = 2.0 * r * w2;
+    p(iv, iv) = 2.0 * r * w;
+    gain(axis, ip) = 2.0 * w2;
+    gain(axis, iv) = 2.0 * w;
+    gain(axis, ix) = w3;
+  }
+  return true;
+}
+
 // Everything of the design chain in fixed-size storage.
 struct Core {
   DesignStatus status = DesignStatus::ok;
@@ -142,13 +181,11 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
     c.status = DesignStatus::inner_riccati_failed;
     return;
   }
-  M9 q_outer = M9::Zero();
-  q_outer(6, 6) = n[4];
-  q_outer(7, 7) = n[5];
-  q_outer(8, 8) = n[6];
-  if (!stabilising_riccati<9>(plant.a_outer, plant.b_outer, q_outer, n[7], c.p_outer, c.f_gain,
-                              c.outer_residual, c.outer_max_real, why)) {
+  if (!outer_lqi_closed_form(n[4], n[5], n[6], n[7], c.p_outer, c.f_gain)) {
     c.status = DesignStatus::outer_riccati_failed;
+    if (why) *why = "outer Riccati solution not finite (n5..n8 = " + std::to_string(n[4]) + ", " +
+                    std::to_string(n[5]) + ", " + std::to_string(n[6]) + ", " +
+                    std::to_string(n[7]) + ")";
     return;
   }
 
@@ -200,6 +237,7 @@ Fitness penalised(Fitness::Outcome outcome, double max_real) {
   out.outcome = outcome;
   out.stable = false;
   out.max_real_eig = max_real;
+  out.max_real_eig_computed = outcome == Fitness::Outcome::unstable;
   out.f = outcome == Fitness::Outcome::design_failed
               ? design_failure_penalty
               : instability_penalty * (1.0 + std::max(0.0, max_real));
@@ -255,6 +293,15 @@ Design design_controller(const Model& model, const Weights& weights) {
     d.failure = e.what();
   }
   d.status = core.status;
+  if (core.status == DesignStatus::ok || core.status == DesignStatus::conversion_singular) {
+    // Diagnostics of the closed-form outer solution (not needed by the fitness).
+    M9 q_outer = M9::Zero();
+    for (int i = 0; i < 3; ++i) q_outer(6 + i, 6 + i) = weights.n[static_cast<std::size_t>(4 + i)];
+    const M9 g_outer = plant.b_outer * plant.b_outer.transpose() / weights.n[7];
+    core.outer_residual = cd::care_relative_residual<9>(plant.a_outer, g_outer, q_outer, core.p_outer);
+    const M9 closed = plant.a_outer - plant.b_outer * core.f_gain;
+    core.outer_max_real = cd::max_real_eigenvalue<9>(closed);
+  }
   d.A_bar = plant.a_bar;
   d.B_bar = plant.b_bar;
   d.K = core.k;
@@ -302,24 +349,41 @@ FitnessEvaluator& FitnessEvaluator::operator=(FitnessEvaluator&&) noexcept = def
 const Model& FitnessEvaluator::model() const { return prepared_->model; }
 const FitnessOptions& FitnessEvaluator::options() const { return prepared_->options; }
 
-Fitness FitnessEvaluator::evaluate(const Weights& weights) const {
+Fitness FitnessEvaluator::evaluate(const Weights& weights, FitnessDetail detail) const {
   try {
     Core core;
     design_core(prepared_->plant, weights, core, nullptr);
     if (core.status != DesignStatus::ok) return penalised(Fitness::Outcome::design_failed, 0.0);
 
-    // One eigenvalue computation of the 20-state loop: spec check (2).
-    const double max_real = cd::max_real_eigenvalue<20>(core.a_closed);
-    if (!std::isfinite(max_real) || max_real >= -stability_margin)
-      return penalised(Fitness::Outcome::unstable, max_real);
-
-    const StepCosts costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
+    // Spec check (2). Most stable loops are proved stable by powers of the
+    // transition matrix inside step_costs, far cheaper than the 20x20
+    // eigenvalues; those are computed when the proof fails (slow modes,
+    // large transients, instability) or when the caller wants them.
+    const auto unstable_or_costs = [&](double max_real, Fitness& out) {
+      if (!std::isfinite(max_real) || max_real >= -stability_margin) {
+        out = penalised(Fitness::Outcome::unstable, max_real);
+        return false;
+      }
+      out.max_real_eig = max_real;
+      out.max_real_eig_computed = true;
+      return true;
+    };
     Fitness out;
+    StepCosts costs;
+    if (detail == FitnessDetail::with_eigenvalues) {
+      if (!unstable_or_costs(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
+      costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
+    } else {
+      costs = step_costs(core.a_closed, core.c_input, sample_time, samples, stability_margin);
+      if (!costs.computed) {
+        if (!unstable_or_costs(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
+        costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
+      }
+    }
     out.itae = costs.itae;
     out.effort = costs.effort;
     out.f = prepared_->options.l1 * out.itae + prepared_->options.l2 * out.effort;
     out.stable = true;
-    out.max_real_eig = max_real;
     if (!std::isfinite(out.f)) return penalised(Fitness::Outcome::design_failed, 0.0);
     return out;
   } catch (const std::exception&) {
@@ -328,8 +392,9 @@ Fitness FitnessEvaluator::evaluate(const Weights& weights) const {
   }
 }
 
-Fitness evaluate_fitness(const Model& model, const Weights& weights, const FitnessOptions& options) {
-  return FitnessEvaluator(model, options).evaluate(weights);
+Fitness evaluate_fitness(const Model& model, const Weights& weights, const FitnessOptions& options,
+                         FitnessDetail detail) {
+  return FitnessEvaluator(model, options).evaluate(weights, detail);
 }
 
 // ---------------------------------------------------------------------------

@@ -92,8 +92,16 @@ struct Fitness {
   double itae = 0.0;    // sum over experiments and samples of dt t_k ||P_ref - p||_1
   double effort = 0.0;  // sum over experiments and samples of dt delta'delta
   bool stable = false;
-  double max_real_eig = 0.0;  // of the 20-state loop (0 when the design failed)
+  // Largest real part of the 20-state loop's eigenvalues, when computed: for
+  // every unstable loop, and for stable ones with FitnessDetail::with_eigenvalues
+  // or when the fast stability proof did not apply. 0 otherwise.
+  double max_real_eig = 0.0;
+  bool max_real_eig_computed = false;
 };
+
+// What evaluate() computes beyond F: fitness_only is the optimisation hot
+// path; with_eigenvalues always reports max_real_eig (diagnostics, CLI).
+enum class FitnessDetail { fitness_only, with_eigenvalues };
 
 // Fast evaluator (the optimisation hot path): model-dependent matrices are
 // prepared once; evaluate() is const, thread-safe and allocation-free.
@@ -103,7 +111,8 @@ class FitnessEvaluator {
   ~FitnessEvaluator();
   FitnessEvaluator(FitnessEvaluator&&) noexcept;
   FitnessEvaluator& operator=(FitnessEvaluator&&) noexcept;
-  [[nodiscard]] Fitness evaluate(const Weights& weights) const;
+  [[nodiscard]] Fitness evaluate(const Weights& weights,
+                                 FitnessDetail detail = FitnessDetail::fitness_only) const;
   [[nodiscard]] const Model& model() const;
   [[nodiscard]] const FitnessOptions& options() const;
 
@@ -113,7 +122,8 @@ class FitnessEvaluator {
 };
 
 Fitness evaluate_fitness(const Model& model, const Weights& weights,
-                         const FitnessOptions& options = {});
+                         const FitnessOptions& options = {},
+                         FitnessDetail detail = FitnessDetail::with_eigenvalues);
 
 // Reference simulation (sample-by-sample propagation of the exact ZOH model),
 // for figures and for checking the fast path: one unit step of P_ref along

@@ -16,10 +16,12 @@ Bounds HelicopterProblem::bounds() const {
   return {Vector::Constant(8, lower_exponent), Vector::Constant(8, upper_exponent)};
 }
 
-double HelicopterProblem::evaluate(const VectorRef& z) const { return evaluate_details(z).f; }
+double HelicopterProblem::evaluate(const VectorRef& z) const {
+  return evaluator_.evaluate(Weights::from_exponents(z), FitnessDetail::fitness_only).f;
+}
 
-Fitness HelicopterProblem::evaluate_details(const VectorRef& z) const {
-  return evaluator_.evaluate(Weights::from_exponents(z));
+Fitness HelicopterProblem::evaluate_details(const VectorRef& z, FitnessDetail detail) const {
+  return evaluator_.evaluate(Weights::from_exponents(z), detail);
 }
 
 RegistryEntry<Problem> helicopter_registry_entry() {

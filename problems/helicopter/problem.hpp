@@ -18,7 +18,8 @@ class HelicopterProblem final : public Problem {
   [[nodiscard]] Bounds bounds() const override;
   // Thread-safe; always finite (penalties of spec section 5).
   [[nodiscard]] double evaluate(const VectorRef& z) const override;
-  [[nodiscard]] Fitness evaluate_details(const VectorRef& z) const;
+  [[nodiscard]] Fitness evaluate_details(
+      const VectorRef& z, FitnessDetail detail = FitnessDetail::with_eigenvalues) const;
   [[nodiscard]] const FitnessEvaluator& evaluator() const { return evaluator_; }
 
  private:

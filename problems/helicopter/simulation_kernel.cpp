@@ -11,6 +11,7 @@
 //   b |d|^2 + 2 d' (sum_j C_d Phi^j) s + s' (sum_j Phi^j' C_d' C_d Phi^j) s.
 #include "problems/helicopter/simulation_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +32,8 @@ constexpr int b = step_block;
 constexpr int position_row = 11;
 constexpr int integrator_row = 17;
 constexpr int max_blocks = 2000 / b;
+
+static_assert(b >= 1 && b < 256, "powers_of_two in step_costs holds Phi^(2^0..2^7)");
 
 // sum over blocks s, experiments e and stacked rows r of
 //   (b s + j_r) |offset_{e,r} - (M S)_{r, 3s+e}|,
@@ -111,9 +114,51 @@ __attribute__((target("avx2,fma"))) double itae_sum_avx2(const double* m, const 
   }
   return total;
 }
+
+// The same with AVX-512: the 3b = 120 stacked rows of one start column fit
+// in 15 zmm accumulators, so each start state is read once per column.
+__attribute__((target("avx512f"))) double itae_sum_avx512(const double* m, const double* starts,
+                                                           const double* offsets,
+                                                           const double* samples_in_block,
+                                                           int blocks) {
+  constexpr int vectors = 3 * b / 8;
+  static_assert((3 * b) % 8 == 0 && vectors <= 24, "rows in whole zmm registers");
+  double total = 0.0;
+  for (int s = 0; s < blocks; ++s) {
+    __m512d plain = _mm512_setzero_pd(), weighted = _mm512_setzero_pd();
+    for (int e = 0; e < 3; ++e) {
+      const double* col = starts + (3 * s + e) * n;
+      const double* off = offsets + e * 3 * b;
+      __m512d acc[vectors];
+      for (int v = 0; v < vectors; ++v) acc[v] = _mm512_setzero_pd();
+      for (int q = 0; q < n; ++q) {
+        const __m512d x = _mm512_set1_pd(col[q]);
+        const double* mq = m + q * 3 * b;
+        for (int v = 0; v < vectors; ++v)
+          acc[v] = _mm512_fmadd_pd(_mm512_loadu_pd(mq + 8 * v), x, acc[v]);
+      }
+      for (int v = 0; v < vectors; ++v) {
+        const __m512d err = _mm512_abs_pd(_mm512_sub_pd(_mm512_loadu_pd(off + 8 * v), acc[v]));
+        plain = _mm512_add_pd(plain, err);
+        weighted = _mm512_fmadd_pd(_mm512_loadu_pd(samples_in_block + 8 * v), err, weighted);
+      }
+    }
+    total += static_cast<double>(s) * b * _mm512_reduce_add_pd(plain) +
+             _mm512_reduce_add_pd(weighted);
+  }
+  return total;
+}
+
+enum class ItaeKernel { generic, avx2, avx512 };
+ItaeKernel best_itae_kernel() {
+  if (__builtin_cpu_supports("avx512f")) return ItaeKernel::avx512;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return ItaeKernel::avx2;
+  return ItaeKernel::generic;
+}
 }  // namespace
 
-StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int samples) {
+StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int samples,
+                     std::optional<double> certify_margin) {
   const int blocks = samples / b;
   if (samples % b != 0 || blocks > max_blocks || blocks < 1)
     throw std::invalid_argument("step_costs: samples must be a multiple of step_block, at most 2000");
@@ -130,44 +175,85 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
       Eigen::Matrix3d::Identity() - x_ss.middleRows<3>(position_row);
   const Eigen::Matrix<double, 4, 3> d = c_input * x_ss;
 
-  // Rows [C_p; C_d] Phi^j, j = 1..b; C_p picks the position states.
-  Eigen::Matrix<double, 3 * b, n> stacked_positions;
-  Eigen::Matrix<double, 4, n> input_sum = Eigen::Matrix<double, 4, n>::Zero();
-  M20 input_gram = M20::Zero();
-  M7x20 rows;
-  rows.topRows<3>() = Eigen::Matrix<double, 3, n>::Zero();
-  for (int i = 0; i < 3; ++i) rows(i, position_row + i) = 1.0;
-  rows.bottomRows<4>() = c_input;
-  for (int j = 0; j < b; ++j) {
-    rows = (rows * phi).eval();
-    stacked_positions.middleRows<3>(3 * j) = rows.topRows<3>();
-    input_sum += rows.bottomRows<4>();
-    input_gram.noalias() += rows.bottomRows<4>().transpose() * rows.bottomRows<4>();
+  // Powers Phi^(2^i) up to Phi^(2^p) <= b, and Phi^b from them.
+  M20 powers_of_two[8];
+  powers_of_two[0] = phi;
+  int top = 0;
+  while ((2 << top) <= b) {
+    powers_of_two[top + 1].noalias() = powers_of_two[top] * powers_of_two[top];
+    ++top;
   }
-  // Phi^b by repeated squaring.
-  M20 phi_block = M20::Identity();
-  {
-    M20 power = phi;
-    for (int e = b; e > 0; e >>= 1) {
-      if (e & 1) phi_block = (phi_block * power).eval();
-      if (e > 1) power = (power * power).eval();
+  M20 phi_block = powers_of_two[top];
+  for (int i = top - 1, rest = b - (1 << top); i >= 0; --i)
+    if (rest & (1 << i)) phi_block = (phi_block * powers_of_two[i]).eval();
+
+  // Stability certificate: rho(Phi) <= ||Phi^m||^(1/m) in any norm, so
+  // ||Phi^m||_1 < exp(-margin dt m) proves rho(Phi) < exp(-margin dt), i.e.
+  // every eigenvalue of A has real part below -margin (Phi = exp(A dt)).
+  // Tried at m = b, 2b, 4b, ..., 64b (a few squarings, much cheaper than the
+  // eigenvalues); a factor 1/2 keeps rounding in the powers far from
+  // deciding. A loop with slow modes or a large transient is not certified,
+  // and the caller then decides from the eigenvalues.
+  if (certify_margin) {
+    bool certified = false;
+    M20 check = phi_block;
+    for (int k = 0, m = b; k <= 6; ++k, m *= 2) {
+      if (k > 0) check = (check * check).eval();
+      const double bound = 0.5 * std::exp(-*certify_margin * dt * m);
+      const double norm = control::detail::norm1(check);
+      if (norm < bound) {
+        certified = true;
+        break;
+      }
+      if (!std::isfinite(norm)) break;
+    }
+    if (!certified) {
+      StepCosts out;
+      out.computed = false;
+      return out;
     }
   }
 
-  // Block start states S_s = Phi^{b s} e0 for all blocks, one column per
-  // (block, experiment); the effort is a quadratic form in them.
-  Eigen::Matrix<double, n, 3 * max_blocks> starts;
-  M20x3 start = -x_ss;
-  double effort = 0.0;
-  for (int s = 0; s < blocks; ++s) {
-    starts.middleCols<3>(3 * s) = start;
-    for (int e = 0; e < 3; ++e) {
-      const auto state = start.col(e);
-      effort += b * d.col(e).squaredNorm() + 2.0 * d.col(e).dot(input_sum * state) +
-                state.dot(input_gram * state);
-    }
-    start = (phi_block * start).eval();
+  // Rows T_j = [C_p; C_d] Phi^j for j = 1..b, C_p picking the position
+  // states, built by doubling: [T_1..T_m] Phi^f = [T_{f+1}..T_{f+m}] once
+  // T_1..T_f are known (f a power of two, m <= f). Each doubling is one
+  // product of a tall stack with a power of Phi, not b small products.
+  Eigen::Matrix<double, 3 * b, n> stacked_positions;
+  Eigen::Matrix<double, 4 * b, n> stacked_inputs;
+  stacked_positions.topRows<3>() = phi.middleRows<3>(position_row);
+  stacked_inputs.topRows<4>().noalias() = c_input * phi;
+  for (int filled = 1, i = 0; filled < b; filled *= 2, ++i) {
+    const int m = std::min(filled, b - filled);
+    stacked_positions.middleRows(3 * filled, 3 * m).noalias() =
+        stacked_positions.topRows(3 * m) * powers_of_two[i];
+    stacked_inputs.middleRows(4 * filled, 4 * m).noalias() =
+        stacked_inputs.topRows(4 * m) * powers_of_two[i];
   }
+
+  // Effort: per block, sum_j |d + C_d Phi^j s|^2 = b |d|^2 + 2 (sum_j C_d Phi^j)' d . s
+  // + s' G s with the Gram matrix G = sum_j (C_d Phi^j)' (C_d Phi^j).
+  M20 input_gram;
+  input_gram.noalias() = stacked_inputs.transpose() * stacked_inputs;
+  Eigen::Matrix<double, 4, n> input_sum = stacked_inputs.topRows<4>();
+  for (int j = 1; j < b; ++j) input_sum += stacked_inputs.middleRows<4>(4 * j);
+  M20x3 linear;  // column e: 2 (sum_j C_d Phi^j)' d_e
+  linear.noalias() = 2.0 * input_sum.transpose() * d;
+
+  // Block start states S_s = Phi^{b s} e0 for all blocks, one column per
+  // (block, experiment).
+  Eigen::Matrix<double, n, 3 * max_blocks> starts;
+  starts.leftCols<3>() = -x_ss;
+  for (int s = 1; s < blocks; ++s)
+    starts.middleCols<3>(3 * s).noalias() = phi_block * starts.middleCols<3>(3 * (s - 1));
+  Eigen::Matrix<double, n, 3 * max_blocks> gram_starts;
+  gram_starts.leftCols(3 * blocks).noalias() = input_gram * starts.leftCols(3 * blocks);
+  double effort = 0.0;
+  for (int s = 0; s < blocks; ++s)
+    for (int e = 0; e < 3; ++e) {
+      const int c = 3 * s + e;
+      effort += b * d.col(e).squaredNorm() + linear.col(e).dot(starts.col(c)) +
+                starts.col(c).dot(gram_starts.col(c));
+    }
   // Per-row offsets P_ref - x_ss,p and sample offsets j + 1 of the stacked rows.
   alignas(32) double row_offset[3][3 * b];
   alignas(32) double row_sample[3 * b];
@@ -176,13 +262,16 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
       row_sample[3 * j + i] = j + 1;
       for (int e = 0; e < 3; ++e) row_offset[e][3 * j + i] = offset(i, e);
     }
-  static const bool use_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const ItaeKernel kernel = best_itae_kernel();
+  const auto itae_sum = kernel == ItaeKernel::avx512 ? itae_sum_avx512
+                        : kernel == ItaeKernel::avx2 ? itae_sum_avx2
+                                                     : itae_sum_generic;
   const double weighted_error =
-      use_avx2 ? itae_sum_avx2(stacked_positions.data(), starts.data(), &row_offset[0][0],
-                               row_sample, blocks)
-               : itae_sum_generic(stacked_positions.data(), starts.data(), &row_offset[0][0],
-                                  row_sample, blocks);
-  return {weighted_error * dt * dt, effort * dt};
+      itae_sum(stacked_positions.data(), starts.data(), &row_offset[0][0], row_sample, blocks);
+  StepCosts out;
+  out.itae = weighted_error * dt * dt;
+  out.effort = effort * dt;
+  return out;
 }
 
 }  // namespace optbench::heli

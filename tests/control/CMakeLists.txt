@@ -1,2 +1,2 @@
-optbench_test(control_tests control_test.cpp)
+optbench_test(control_tests control_test.cpp kernels_test.cpp)
 target_link_libraries(control_tests PRIVATE optbench_control)

@@ -10,6 +10,7 @@
 
 #include "core/rng.hpp"
 #include "problems/helicopter/design.hpp"
+#include "problems/helicopter/simulation_kernel.hpp"
 
 namespace {
 using namespace optbench;
@@ -106,6 +107,32 @@ TEST(Design, OuterGainIsThePerAxisButterworthLqr) {
   }
 }
 
+TEST(Design, ClosedFormOuterSolutionEqualsTheGeneralRiccatiSolver) {
+  // The design uses the per-axis closed form; the toolkit's general solver
+  // (sign function + Newton-Kleinman) on the whole 9-state outer design model
+  // must give the same P and gain, over the box and its corners.
+  control::Matrix a = control::Matrix::Zero(9, 9), b = control::Matrix::Zero(9, 3);
+  for (int i = 0; i < 3; ++i) {
+    a(i, 3 + i) = 1.0;  // p' = v
+    a(6 + i, i) = 1.0;  // x_p' = p
+    b(3 + i, i) = 1.0;  // v' = a
+  }
+  int compared = 0;
+  for (const auto& z : box_sample(100, 12)) {
+    const Weights w = Weights::from_exponents(z);
+    const Design d = design_controller(mettler_r50(), w);
+    if (d.status == DesignStatus::inner_riccati_failed) continue;
+    control::Matrix q = control::Matrix::Zero(9, 9);
+    for (int i = 0; i < 3; ++i) q(6 + i, 6 + i) = w.n[static_cast<std::size_t>(4 + i)];
+    const auto general = control::solve_care(a, b, q, w.n[7] * control::Matrix::Identity(3, 3));
+    EXPECT_LT((d.P_outer - general.P).norm(), 1e-9 * general.P.norm()) << z.transpose();
+    const control::Matrix gain = b.transpose() * general.P / w.n[7];
+    EXPECT_LT((d.F_gain - gain).norm(), 1e-9 * gain.norm()) << z.transpose();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 356);
+}
+
 TEST(Design, ConversionUnitIsTheSteadyStateIdentity) {
   const Model model = mettler_r50();
   Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
@@ -156,7 +183,10 @@ TEST(Fitness, AlwaysFiniteOverTheBoxIncludingCorners) {
     ASSERT_TRUE(std::isfinite(f.f)) << "z = " << z.transpose();
     EXPECT_GE(f.f, 0.0);
     switch (f.outcome) {
-      case Fitness::Outcome::ok: ++stable; EXPECT_LT(f.max_real_eig, -1e-6); break;
+      case Fitness::Outcome::ok:
+        ++stable;
+        if (f.max_real_eig_computed) EXPECT_LT(f.max_real_eig, -1e-6);
+        break;
       case Fitness::Outcome::unstable:
         ++unstable;
         EXPECT_EQ(f.f, instability_penalty * (1.0 + std::max(0.0, f.max_real_eig)));
@@ -168,6 +198,45 @@ TEST(Fitness, AlwaysFiniteOverTheBoxIncludingCorners) {
   EXPECT_GT(stable, 0);
   EXPECT_GT(unstable, 0);
   (void)failed;
+}
+
+TEST(Fitness, StabilityProofGivesTheSameFitnessAsTheEigenvalues) {
+  // The hot path proves stability from powers of the transition matrix and
+  // computes eigenvalues only when that fails; F, the outcome and the
+  // penalty must be exactly those of the eigenvalue check (spec check 2).
+  const FitnessEvaluator evaluator(mettler_r50());
+  int proved = 0, stable = 0;
+  for (const auto& z : box_sample(300, 29)) {
+    const Weights w = Weights::from_exponents(z);
+    const Fitness fast = evaluator.evaluate(w, FitnessDetail::fitness_only);
+    const Fitness full = evaluator.evaluate(w, FitnessDetail::with_eigenvalues);
+    ASSERT_EQ(fast.outcome, full.outcome) << z.transpose();
+    EXPECT_EQ(fast.f, full.f) << z.transpose();
+    if (full.outcome == Fitness::Outcome::ok) {
+      ++stable;
+      EXPECT_TRUE(full.max_real_eig_computed);
+      if (!fast.max_real_eig_computed) ++proved;
+    }
+    if (full.outcome == Fitness::Outcome::unstable) EXPECT_EQ(fast.max_real_eig, full.max_real_eig);
+  }
+  EXPECT_GT(stable, 0);
+  EXPECT_GT(proved, 0);
+}
+
+TEST(StepCosts, CertificateRefusesUnstableAndSlowLoops) {
+  // Diagonal loops: the certificate must never accept an eigenvalue with
+  // real part >= -1e-6, and accepts a well-damped loop.
+  Eigen::Matrix<double, 20, 20> a = Eigen::Matrix<double, 20, 20>::Zero();
+  const Eigen::Matrix<double, 4, 20> c = Eigen::Matrix<double, 4, 20>::Constant(0.1);
+  for (int i = 0; i < 20; ++i) a(i, i) = -1.0 - 0.1 * i;
+  EXPECT_TRUE(step_costs(a, c, 0.01, 2000, stability_margin).computed);
+  for (const double slowest : {-1e-3, -1e-6, 0.0, 1e-6, 0.5}) {
+    a(3, 3) = slowest;
+    EXPECT_FALSE(step_costs(a, c, 0.01, 2000, stability_margin).computed) << slowest;
+  }
+  // Without a margin the caller vouches for stability: costs are computed.
+  a(3, 3) = -1e-3;
+  EXPECT_TRUE(step_costs(a, c, 0.01, 2000).computed);
 }
 
 TEST(Fitness, FastPathMatchesSampleBySampleSimulation) {

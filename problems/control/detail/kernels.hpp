@@ -3,6 +3,7 @@
 // Eigen sizes: the public API (control.hpp) instantiates them with
 // Eigen::Dynamic, the helicopter fitness with its compile-time sizes, so the
 // hot path allocates nothing. Include only from .cpp files (heavy templates).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,6 +57,45 @@ struct SignIterationSettings {
   double stop_scaling_below = 1e-2;
 };
 
+// In-place inverse by Gauss-Jordan elimination with partial pivoting (Higham,
+// "Accuracy and Stability of Numerical Algorithms", 2nd ed. 2002, section
+// 14.4): n^3 multiply-adds as rank-1 updates of whole columns, against
+// ~4n^3/3 for LU plus two triangular solves, and log|det| from the pivots on
+// the way. Returns false (a left in an unspecified state) for a zero or
+// non-finite pivot.
+template <int N>
+bool gauss_jordan_inverse(Eigen::Matrix<double, N, N>& a, double& log_abs_det) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::Matrix<int, N, 1> swapped_with(n);
+  Eigen::Matrix<double, N, 1> column(n);
+  Eigen::Matrix<double, 1, N> pivot_row(n);
+  log_abs_det = 0.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    double largest = std::abs(a(k, k));
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(a(i, k)) > largest) {
+        largest = std::abs(a(i, k));
+        p = i;
+      }
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    swapped_with(k) = p;
+    if (p != k) a.row(k).swap(a.row(p));
+    const double pivot = a(k, k);
+    log_abs_det += std::log(largest);
+    a(k, k) = 1.0;
+    pivot_row = a.row(k) / pivot;
+    column = a.col(k);
+    column(k) = 0.0;
+    a.col(k).setZero();
+    a.noalias() -= column * pivot_row;
+    a.row(k) = pivot_row;
+  }
+  for (int k = n - 1; k >= 0; --k)
+    if (swapped_with(k) != k) a.col(k).swap(a.col(swapped_with(k)));
+  return true;
+}
+
 // Stabilising solution of the continuous algebraic Riccati equation
 //   A'P + PA - P G P + Q = 0,   G = B R^-1 B'
 // by the matrix sign function of the Hamiltonian H = [A -G; -Q -A'] with
@@ -94,20 +134,13 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
   bool converged = false;
   bool final_step = false;
   HMat next(2 * n, 2 * n);
-  Eigen::PartialPivLU<HMat> lu(2 * n);
   for (int k = 0; k < settings.max_iterations; ++k) {
     iterations = k + 1;
-    lu.compute(z);
-    // log|det Z| from the LU diagonal: the determinant itself over/underflows.
+    // log|det Z| from the pivots: the determinant itself over/underflows.
     double log_abs_det = 0.0;
-    const auto& packed = lu.matrixLU();
-    for (Eigen::Index i = 0; i < 2 * n; ++i) {
-      const double d = std::abs(packed(i, i));
-      if (!(d > 0.0) || !std::isfinite(d)) return CareStatus::singular_iterate;
-      log_abs_det += std::log(d);
-    }
+    next = z;
+    if (!gauss_jordan_inverse<H>(next, log_abs_det)) return CareStatus::singular_iterate;
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
-    next.noalias() = lu.inverse();
     next *= 0.5 / c;
     next.noalias() += (0.5 * c) * z;
     if (!next.allFinite()) return CareStatus::non_finite;
@@ -143,13 +176,170 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
   return CareStatus::ok;
 }
 
-// Largest real part of the eigenvalues of a real square matrix (eigenvalues
-// only: real Schur form via Hessenberg QR, no eigenvectors).
+// Reduces h to upper Hessenberg form in place by Householder similarity
+// transformations (Golub & Van Loan, "Matrix Computations", 4th ed. 2013,
+// Algorithm 7.4.2); the reflectors are not kept (eigenvalues only).
+template <int N>
+void hessenberg_in_place(Eigen::Matrix<double, N, N>& h) {
+  const int n = static_cast<int>(h.rows());
+  Eigen::Matrix<double, N, 1> v(n), w(n);
+  for (int k = 0; k + 2 < n; ++k) {
+    const int m = n - k - 1;  // length of the reflector
+    double tail = 0.0;
+    for (int i = 1; i < m; ++i) tail += h(k + 1 + i, k) * h(k + 1 + i, k);
+    if (tail == 0.0) continue;  // column already reduced
+    const double x0 = h(k + 1, k);
+    const double norm = std::sqrt(x0 * x0 + tail);
+    const double alpha = x0 > 0.0 ? -norm : norm;
+    v(0) = x0 - alpha;
+    for (int i = 1; i < m; ++i) v(i) = h(k + 1 + i, k);
+    const double beta = 2.0 / (v(0) * v(0) + tail);
+    // From the left on rows k+1.., columns k+1.. (column k is set exactly).
+    for (int j = k + 1; j < n; ++j) {
+      double s = 0.0;
+      for (int i = 0; i < m; ++i) s += v(i) * h(k + 1 + i, j);
+      s *= beta;
+      for (int i = 0; i < m; ++i) h(k + 1 + i, j) -= s * v(i);
+    }
+    h(k + 1, k) = alpha;
+    for (int i = 1; i < m; ++i) h(k + 1 + i, k) = 0.0;
+    // From the right on columns k+1.., all rows: w = H v, H -= beta w v'.
+    w.setZero();
+    for (int j = 0; j < m; ++j) w += v(j) * h.col(k + 1 + j);
+    for (int j = 0; j < m; ++j) h.col(k + 1 + j) -= (beta * v(j)) * w;
+  }
+}
+
+// Larger real part of the two eigenvalues of [a b; c d] (the standardisation
+// of LAPACK's dlanv2 avoids cancellation in the real case).
+inline double max_real_eigenvalue_2x2(double a, double b, double c, double d) {
+  const double p = 0.5 * (a - d);
+  const double disc = p * p + b * c;
+  if (disc < 0.0) return 0.5 * (a + d);  // complex pair
+  const double z = p + std::copysign(std::sqrt(disc), p);
+  if (z == 0.0) return 0.5 * (a + d);  // a == d and bc == 0
+  return std::max(d + z, d - (b / z) * c);
+}
+
+// Largest real part of the eigenvalues of a real square matrix: Hessenberg
+// reduction, then Francis double-shift QR steps applied to the active
+// unreduced window only, which is all that eigenvalues without Schur vectors
+// need (Golub & Van Loan 2013, Algorithms 7.5.1-7.5.2; the window
+// restriction, deflation test and exceptional shifts after 10 and 20
+// iterations as in LAPACK's dlahqr, Anderson et al., "LAPACK Users' Guide",
+// 3rd ed., SIAM 1999). About 3x faster than Eigen::EigenSolver for the
+// 11- and 20-state loops of the helicopter fitness, which only needs the
+// largest real part. Returns +inf for a non-finite input or when the
+// iteration does not converge (30 n steps), so callers see "unstable".
 template <int N>
 double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
-  Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(a, /*computeEigenvectors=*/false);
-  if (solver.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
-  return solver.eigenvalues().real().maxCoeff();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(a.rows());
+  if (n == 0) return -inf;
+  if (!a.allFinite()) return inf;
+  Eigen::Matrix<double, N, N> h = a;
+  hessenberg_in_place<N>(h);
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double scale = norm1(h);
+  if (scale == 0.0) return 0.0;
+  double largest = -inf;
+  int hi = n - 1;
+  int iterations = 0;
+  int total = 0;
+  while (hi >= 0) {
+    // Deflation: the lowest l whose subdiagonal entry is negligible.
+    int l = hi;
+    for (; l > 0; --l) {
+      double s = std::abs(h(l - 1, l - 1)) + std::abs(h(l, l));
+      if (s == 0.0) s = scale;
+      if (std::abs(h(l, l - 1)) <= eps * s) {
+        h(l, l - 1) = 0.0;
+        break;
+      }
+    }
+    if (l == hi) {
+      largest = std::max(largest, h(hi, hi));
+      --hi;
+      iterations = 0;
+      continue;
+    }
+    if (l == hi - 1) {
+      largest = std::max(largest, max_real_eigenvalue_2x2(h(hi - 1, hi - 1), h(hi - 1, hi),
+                                                          h(hi, hi - 1), h(hi, hi)));
+      hi -= 2;
+      iterations = 0;
+      continue;
+    }
+    if (++total > 30 * n) return inf;
+    ++iterations;
+    // Sum and product of the two shifts: the eigenvalues of the trailing 2x2
+    // block, or dlahqr's exceptional shifts when the window stagnates.
+    double shift_sum, shift_product;
+    if (iterations == 10 || iterations == 20) {
+      const double w = std::abs(h(hi, hi - 1)) + std::abs(h(hi - 1, hi - 2));
+      const double centre = h(hi, hi) + 0.75 * w;
+      shift_sum = 2.0 * centre;
+      shift_product = centre * centre + 0.4375 * w * w;
+    } else {
+      shift_sum = h(hi - 1, hi - 1) + h(hi, hi);
+      shift_product = h(hi - 1, hi - 1) * h(hi, hi) - h(hi - 1, hi) * h(hi, hi - 1);
+    }
+    // First column of (H - s1 I)(H - s2 I) on the window (GVL Alg. 7.5.1).
+    double x = h(l, l) * h(l, l) + h(l, l + 1) * h(l + 1, l) - shift_sum * h(l, l) + shift_product;
+    double y = h(l + 1, l) * (h(l, l) + h(l + 1, l + 1) - shift_sum);
+    double z = h(l + 1, l) * h(l + 2, l + 1);
+    for (int k = l; k <= hi - 1; ++k) {
+      const bool three = k < hi - 1;  // 3x3 reflectors, then one 2x2 at the end
+      if (!three) z = 0.0;
+      const double size = std::abs(x) + std::abs(y) + std::abs(z);
+      if (size != 0.0) {
+        x /= size;
+        y /= size;
+        z /= size;
+      }
+      const double norm = std::sqrt(x * x + y * y + z * z);
+      if (norm == 0.0 || (y == 0.0 && z == 0.0)) {
+        if (k + 1 <= hi - 1) {
+          x = h(k + 1, k);
+          y = h(k + 2, k);
+          if (k + 3 <= hi) z = h(k + 3, k);
+        }
+        continue;
+      }
+      const double alpha = x > 0.0 ? -norm : norm;
+      const double v0 = x - alpha;
+      const double beta = 2.0 / (v0 * v0 + y * y + z * z);
+      const int first_column = std::max(l, k - 1);
+      for (int j = first_column; j <= hi; ++j) {
+        double s = v0 * h(k, j) + y * h(k + 1, j);
+        if (three) s += z * h(k + 2, j);
+        s *= beta;
+        h(k, j) -= s * v0;
+        h(k + 1, j) -= s * y;
+        if (three) h(k + 2, j) -= s * z;
+      }
+      if (k > l) {
+        // The bulge column is now exactly [alpha*size; 0; 0].
+        h(k + 1, k - 1) = 0.0;
+        if (three) h(k + 2, k - 1) = 0.0;
+      }
+      const int last_row = std::min(k + 3, hi);
+      for (int i = l; i <= last_row; ++i) {
+        double s = h(i, k) * v0 + h(i, k + 1) * y;
+        if (three) s += h(i, k + 2) * z;
+        s *= beta;
+        h(i, k) -= s * v0;
+        h(i, k + 1) -= s * y;
+        if (three) h(i, k + 2) -= s * z;
+      }
+      if (k + 1 <= hi - 1) {
+        x = h(k + 1, k);
+        y = h(k + 2, k);
+        if (k + 3 <= hi) z = h(k + 3, k);
+      }
+    }
+  }
+  return largest;
 }
 
 // Matrix exponential by scaling and squaring with diagonal Pade approximants

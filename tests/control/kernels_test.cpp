@@ -1,0 +1,126 @@
+// The fixed-size kernels behind the helicopter fitness (detail/kernels.hpp)
+// against Eigen's general routines and closed forms.
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "problems/control/detail/kernels.hpp"
+
+namespace {
+namespace cd = optbench::control::detail;
+using Dyn = Eigen::MatrixXd;
+
+double eigen_max_real(const Dyn& a) {
+  const Eigen::EigenSolver<Dyn> solver(a, /*computeEigenvectors=*/false);
+  return solver.eigenvalues().real().maxCoeff();
+}
+
+Dyn random_matrix(optbench::Rng& rng, int n, double scale) {
+  Dyn a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = scale * rng.normal();
+  return a;
+}
+
+TEST(MaxRealEigenvalue, MatchesEigenSolverOnRandomMatrices) {
+  optbench::Rng rng(5);
+  double worst = 0.0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 1 + trial % 25;
+    Dyn a = random_matrix(rng, n, std::pow(10.0, trial % 7 - 3));
+    if (trial % 5 == 1)  // sparse: exercises deflation of zero subdiagonals
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          if ((i + 2 * j + trial) % 3 == 0) a(i, j) = 0.0;
+    if (trial % 7 == 2) a = (a + a.transpose()).eval();  // real spectrum
+    const double scale = std::max(cd::norm1(a), 1e-300);
+    const double error = std::abs(cd::max_real_eigenvalue<Eigen::Dynamic>(a) - eigen_max_real(a));
+    worst = std::max(worst, error / scale);
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(MaxRealEigenvalue, FixedSizeEqualsDynamic) {
+  optbench::Rng rng(6);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix<double, 20, 20> a = random_matrix(rng, 20, 1.0);
+    // Same algorithm; vectorisation differs between fixed and dynamic sizes.
+    EXPECT_NEAR(cd::max_real_eigenvalue<20>(a), cd::max_real_eigenvalue<Eigen::Dynamic>(Dyn(a)),
+                1e-13 * cd::norm1(a));
+  }
+}
+
+TEST(MaxRealEigenvalue, KnownSpectra) {
+  // Block diagonal rotation-scalings -s +- i w and reals, hidden by a
+  // similarity: the largest real part is known exactly.
+  optbench::Rng rng(7);
+  Dyn d = Dyn::Zero(9, 9);
+  const double reals[] = {-0.3, -7.0, -0.05};
+  for (int i = 0; i < 3; ++i) {
+    const double s = -1.0 - i, w = 2.0 + 3.0 * i;
+    d(2 * i, 2 * i) = d(2 * i + 1, 2 * i + 1) = s;
+    d(2 * i, 2 * i + 1) = w;
+    d(2 * i + 1, 2 * i) = -w;
+  }
+  for (int i = 0; i < 3; ++i) d(6 + i, 6 + i) = reals[i];
+  const Dyn t = random_matrix(rng, 9, 1.0) + 4.0 * Dyn::Identity(9, 9);
+  const Dyn a = t * d * t.inverse();
+  EXPECT_NEAR(cd::max_real_eigenvalue<Eigen::Dynamic>(a), -0.05, 1e-11);
+
+  // Companion matrix of (s + 1)(s + 2)(s - 0.5)(s^2 + 2s + 5): roots -1, -2, 0.5, -1 +- 2i.
+  // Coefficients of s^5 + 4.5 s^4 + 10.5 s^3 + 12.5 s^2 + 0.5 s - 5.
+  Dyn c = Dyn::Zero(5, 5);
+  const double coefficients[] = {-5.0, 0.5, 12.5, 10.5, 4.5};
+  for (int i = 0; i + 1 < 5; ++i) c(i + 1, i) = 1.0;
+  for (int i = 0; i < 5; ++i) c(i, 4) = -coefficients[i];
+  EXPECT_NEAR(cd::max_real_eigenvalue<Eigen::Dynamic>(c), 0.5, 1e-12);
+
+  // 2x2 blocks directly: real pair, complex pair, defective.
+  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(1.0, 2.0, 2.0, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(-1.0, 4.0, -4.0, -1.0), -1.0);
+  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(-2.0, 1.0, 0.0, -2.0), -2.0);
+  // A nilpotent Jordan block: all eigenvalues 0.
+  Dyn jordan = Dyn::Zero(6, 6);
+  for (int i = 0; i + 1 < 6; ++i) jordan(i, i + 1) = 1.0;
+  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(jordan), 0.0);
+  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(Dyn::Zero(4, 4)), 0.0);
+}
+
+TEST(MaxRealEigenvalue, NonFiniteInputReadsAsUnstable) {
+  Dyn a = Dyn::Identity(5, 5) * -1.0;
+  a(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
+  a(2, 3) = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
+}
+
+TEST(GaussJordan, InverseAndLogDeterminant) {
+  optbench::Rng rng(8);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, 22, 22> a = random_matrix(rng, 22, 1.0);
+    a.row(trial % 22) *= std::pow(10.0, trial % 9 - 4);  // badly scaled rows
+    Eigen::Matrix<double, 22, 22> inverse = a;
+    double log_abs_det = 0.0;
+    ASSERT_TRUE(cd::gauss_jordan_inverse<22>(inverse, log_abs_det));
+    const double residual = (a * inverse - Eigen::Matrix<double, 22, 22>::Identity()).norm() /
+                            (a.norm() * inverse.norm());
+    EXPECT_LT(residual, 1e-14);
+    const double expected = std::log(std::abs(Eigen::PartialPivLU<Dyn>(Dyn(a)).determinant()));
+    EXPECT_NEAR(log_abs_det, expected, 1e-10 * std::max(1.0, std::abs(expected)));
+  }
+}
+
+TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
+  Eigen::Matrix3d a;
+  a << 1, 2, 3, 2, 4, 6, 0, 1, 1;  // rank 2
+  double log_abs_det = 0.0;
+  EXPECT_FALSE(cd::gauss_jordan_inverse<3>(a, log_abs_det));
+  Eigen::Matrix3d b = Eigen::Matrix3d::Identity();
+  b(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(cd::gauss_jordan_inverse<3>(b, log_abs_det));
+}
+
+}  // namespace
