@@ -164,6 +164,10 @@ TEST(Identification, NoiseFreeDataGivesTrueParametersWithinOnePercent) {
   g.noise = 0.0;
   g.seed = 99;
   const auto fresh = generate_flight_records(truth, g);
-  for (const auto& f : validate(report.model, fresh, 0).front().fits)
-    EXPECT_GT(f.fit_percent, 99.0) << f.channel;
+  // Keep the validations alive: a range-for over a member of a temporary
+  // (validate(...).front().fits) reads freed memory (ASan
+  // heap-use-after-free; range-for extends only the outermost temporary).
+  const auto validations = validate(report.model, fresh, 0);
+  ASSERT_FALSE(validations.empty());
+  for (const auto& f : validations.front().fits) EXPECT_GT(f.fit_percent, 99.0) << f.channel;
 }
