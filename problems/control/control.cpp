@@ -188,10 +188,28 @@ DiscreteSystem c2d_zoh(const Matrix& a, const Matrix& b, double dt) {
   if (a.cols() != n || b.rows() != n) throw ConfigError("c2d_zoh: inconsistent shapes of A, B");
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw ConfigError("c2d_zoh: dt = " + std::to_string(dt) + " must be positive");
+  // NaN or inf in A or B would come out as NaN matrices (expm propagates
+  // them): a typed error naming the first such entry instead (finding F5).
+  const auto first_non_finite = [](const Matrix& x, const char* name) -> std::string {
+    for (Eigen::Index j = 0; j < x.cols(); ++j)
+      for (Eigen::Index i = 0; i < x.rows(); ++i)
+        if (!std::isfinite(x(i, j)))
+          return std::string(name) + "(" + std::to_string(i) + "," + std::to_string(j) +
+                 ") = " + std::to_string(x(i, j));
+    return {};
+  };
+  for (const auto& bad : {first_non_finite(a, "A"), first_non_finite(b, "B")})
+    if (!bad.empty())
+      throw NumericalError("c2d_zoh: " + bad + " is not finite; cannot discretise");
   Matrix block = Matrix::Zero(n + m, n + m);
   block.topLeftCorner(n, n) = a * dt;
   block.topRightCorner(n, m) = b * dt;
   const Matrix e = detail::expm<Dyn>(block);
+  // Finite input can still overflow (e.g. A dt with an eigenvalue above ~709).
+  if (!e.allFinite())
+    throw NumericalError("c2d_zoh: exp([A B; 0 0] dt) overflowed (dt = " + std::to_string(dt) +
+                         ", max |A| dt = " + std::to_string(a.cwiseAbs().maxCoeff() * dt) +
+                         "): Phi/Gamma are not finite");
   return {e.topLeftCorner(n, n), e.topRightCorner(n, m)};
 }
 

@@ -11,6 +11,8 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -255,20 +257,43 @@ TEST(RiccatiRobustness, ZeroOrderHoldOfStiffSystems) {
   EXPECT_EQ(tally.counts[Outcome::bad], 0);
 }
 
-// Finding for the control toolkit (results/reliability.md, F5): c2d_zoh (via
-// expm) returns NaN matrices for a NaN input instead of a typed error. The
-// helicopter chain never passes it NaN (its design checks come first), so
-// this is disabled to keep CI green; run it with
-// --gtest_also_run_disabled_tests to see the behaviour.
-TEST(RiccatiRobustness, DISABLED_ZeroOrderHoldOfNaNMatrixIsATypedError) {
+// Finding F5 (results/reliability.md), fixed: c2d_zoh used to return NaN
+// matrices for a NaN input. Now a non-finite entry of A or B, and an
+// exponential that overflows, are NumericalErrors naming the problem.
+TEST(RiccatiRobustness, ZeroOrderHoldOfNaNMatrixIsATypedError) {
   const InnerPlant plant = inner_plant(heli::mettler_r50());
-  Matrix a = plant.A;
-  a(0, 0) = std::numeric_limits<double>::quiet_NaN();
-  try {
-    const auto d = control::c2d_zoh(a, plant.B, 0.01);
-    EXPECT_TRUE(d.Phi.allFinite() && d.Gamma.allFinite()) << "NaN in, NaN out, no error";
-  } catch (const NumericalError&) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    Matrix a, b;
+    std::string fragment;
+  };
+  std::vector<Case> cases;
+  for (const double bad : {nan, inf, -inf}) {
+    Matrix a = plant.A;
+    a(2, 1) = bad;
+    cases.push_back({a, plant.B, "A(2,1) = " + std::to_string(bad) + " is not finite"});
+    Matrix b = plant.B;
+    b(0, 2) = bad;
+    cases.push_back({plant.A, b, "B(0,2) = " + std::to_string(bad) + " is not finite"});
   }
+  // Finite, but exp(A dt) overflows: A = 1e3 I, dt = 1 (e^1000 > DBL_MAX).
+  cases.push_back({Matrix::Identity(3, 3) * 1e3, Matrix::Ones(3, 1), "overflowed"});
+  int typed = 0;
+  for (const auto& c : cases) {
+    try {
+      const auto d = control::c2d_zoh(c.a, c.b, c.fragment == "overflowed" ? 1.0 : 0.01);
+      ADD_FAILURE() << "no error; Phi finite: " << d.Phi.allFinite() << " (" << c.fragment << ")";
+    } catch (const NumericalError& e) {
+      ++typed;
+      EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("c2d_zoh: ", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_EQ(typed, 7);
+  // The untouched plant still discretises to finite matrices.
+  const auto ok = control::c2d_zoh(plant.A, plant.B, 0.01);
+  EXPECT_TRUE(ok.Phi.allFinite() && ok.Gamma.allFinite());
 }
 
 }  // namespace
