@@ -3,8 +3,10 @@
 // truncated file under the final name: write a temporary file in the same
 // directory, flush and fsync it, rename it over the target (atomic on POSIX
 // within one file system), then fsync the directory so the rename persists.
+#include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <string_view>
 
 namespace optbench {
@@ -17,5 +19,16 @@ inline constexpr std::string_view temporary_suffix = ".partial";
 // the data is written and synced, before the rename.
 void write_file_atomically(const std::filesystem::path& target, std::string_view content,
                            const std::function<void()>& before_rename = {});
+
+// True for a name this module gives its temporaries: "<target>.<pid>.<n>.partial"
+// (pid and n decimal), and the pid it carries.
+bool is_temporary_name(const std::string& file_name, long* pid = nullptr);
+
+// Removes, under `dir` (recursively), the temporaries of processes that no
+// longer exist (a writer killed between create and rename, e.g. by SIGKILL).
+// Files of a live process (another `optbench run` writing into the same
+// directory) and files of other names are left alone. Returns how many were
+// removed; a file that cannot be removed is left and not counted.
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace optbench

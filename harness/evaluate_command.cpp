@@ -29,15 +29,7 @@ struct EvaluateOptions {
 };
 
 Vector parse_list(const std::string& field, const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string item;
-  int index = 0;
-  while (std::getline(stream, item, ',')) {
-    values.push_back(parse_finite_number(field + "[" + std::to_string(index) + "]", item));
-    ++index;
-  }
-  if (values.empty()) throw ConfigError(field + ": empty list");
+  const std::vector<double> values = parse_number_list(field, text);
   return Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 

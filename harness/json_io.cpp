@@ -29,4 +29,19 @@ double parse_finite_number(const std::string& field, const std::string& text) {
   return value;
 }
 
+std::vector<double> parse_number_list(const std::string& field, const std::string& text) {
+  if (text.empty()) throw ConfigError(field + ": empty list (expected comma-separated numbers)");
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    values.push_back(parse_finite_number(field + "[" + std::to_string(values.size()) + "]", item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return values;
+}
+
 }  // namespace optbench

@@ -78,6 +78,7 @@ struct Results {
   json suite;
   std::vector<RunRecord> records;
   std::vector<std::string> skipped;
+  std::vector<RunRecord> failed;  // status "failed": no result, never in statistics
   std::vector<std::string> problem_labels, optimizer_labels;
   // [problem][optimizer] -> records (indices into `records`), sorted by run
   std::map<std::string, std::map<std::string, std::vector<std::size_t>>> cells;
@@ -93,7 +94,7 @@ Results load_results(const fs::path& dir) {
   r.suite = read_json_file(suite_path);
   for (const auto& p : r.suite.at("problems")) r.problem_labels.push_back(p.at("label"));
   for (const auto& o : r.suite.at("optimizers")) r.optimizer_labels.push_back(o.at("label"));
-  r.records = read_all_run_records(dir, &r.skipped);
+  r.records = read_all_run_records(dir, &r.skipped, &r.failed);
   std::sort(r.records.begin(), r.records.end(), [](const RunRecord& a, const RunRecord& b) {
     return std::tie(a.problem_label, a.optimizer_label, a.run) <
            std::tie(b.problem_label, b.optimizer_label, b.run);
@@ -101,7 +102,11 @@ Results load_results(const fs::path& dir) {
   for (std::size_t i = 0; i < r.records.size(); ++i)
     r.cells[r.records[i].problem_label][r.records[i].optimizer_label].push_back(i);
   if (r.records.empty())
-    throw ConfigError("'" + dir.string() + "' holds no complete run files under runs/");
+    throw ConfigError("'" + dir.string() + "' holds no complete run files under runs/" +
+                      (r.failed.empty() ? std::string()
+                                        : " (" + std::to_string(r.failed.size()) +
+                                              " failed runs, e.g. " + r.failed.front().id() +
+                                              ": " + r.failed.front().error + ")"));
   return r;
 }
 
@@ -135,8 +140,9 @@ void write_text(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-std::size_t export_csv(const fs::path& dir) {
+std::size_t export_csv(const fs::path& dir, std::size_t* failed_runs) {
   const Results r = load_results(dir);
+  if (failed_runs) *failed_runs = r.failed.size();
   std::ostringstream runs, convergence, iterations;
   runs << "run_id,problem,problem_name,optimizer,optimizer_name,run,seed,best_value,evaluations,"
           "iterations,stop_reason,failed_evaluations,wall_seconds\n";
@@ -190,6 +196,9 @@ json compute_report_stats(const fs::path& dir) {
   out["expected_run_files"] =
       r.suite.at("runs").get<std::size_t>() * r.problem_labels.size() * r.optimizer_labels.size();
   out["incomplete_files"] = r.skipped;
+  json failed_runs = json::array();
+  for (const auto& f : r.failed) failed_runs.push_back({{"run_id", f.id()}, {"error", f.error}});
+  out["failed_runs"] = failed_runs;
   out["alpha"] = alpha;
 
   json problems = json::array();
@@ -369,6 +378,10 @@ std::string markdown(const json& s, const ReportOutcome& outcome) {
   if (!s["incomplete_files"].empty())
     md << "- **" << s["incomplete_files"].size()
        << " incomplete run files were ignored** (see stats.json).\n";
+  if (!s["failed_runs"].empty())
+    md << "- **" << s["failed_runs"].size()
+       << " failed runs were skipped** (no result; errors in stats.json `failed_runs`; "
+          "`optbench run ... --resume` re-runs them).\n";
   md << "- Every number here is also in `stats.json`; raw data in `runs.csv`, "
         "`convergence.csv`, `iterations.csv`, `hits.csv`.\n\n";
 

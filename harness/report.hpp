@@ -9,8 +9,9 @@
 namespace optbench {
 
 // DIR/runs.csv, DIR/convergence.csv, DIR/iterations.csv, DIR/hits.csv
-// (columns in harness/README.md). Returns the number of runs exported.
-std::size_t export_csv(const std::filesystem::path& dir);
+// (columns in harness/README.md). Returns the number of runs exported; failed
+// runs (status "failed") are skipped and counted in `failed_runs`.
+std::size_t export_csv(const std::filesystem::path& dir, std::size_t* failed_runs = nullptr);
 
 // Every statistic of the report, computed from DIR/suite.json and DIR/runs.
 nlohmann::json compute_report_stats(const std::filesystem::path& dir);

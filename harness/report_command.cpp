@@ -17,8 +17,11 @@ void add_export_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("dir", *dir, "results directory of `optbench run`")->required();
   cmd->callback([dir, &dispatch] {
     dispatch.action = [dir] {
-      const std::size_t n = export_csv(*dir);
-      std::cerr << "optbench: exported " << n << " runs to " << *dir << "/*.csv\n";
+      std::size_t failed = 0;
+      const std::size_t n = export_csv(*dir, &failed);
+      std::cerr << "optbench: exported " << n << " runs to " << *dir << "/*.csv";
+      if (failed > 0) std::cerr << " (" << failed << " failed runs skipped: no result)";
+      std::cerr << "\n";
       return 0;
     };
   });

@@ -29,7 +29,8 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--out", opts->out, "results directory")->required();
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--resume", opts->resume, "skip runs whose result file is already complete");
+  cmd->add_flag("--resume", opts->resume,
+                "skip runs whose result file is already complete (failed runs are re-run)");
   cmd->add_flag("--quiet", opts->quiet, "no progress output");
   cmd->add_option("--only", opts->only,
                   "run only PROBLEM, PROBLEM/OPTIMIZER or PROBLEM/OPTIMIZER/RUN (repeatable); "
@@ -44,19 +45,27 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
       options.only = opts->only;
       options.handle_sigint = true;
       const RunnerSummary s = run_suite(suite, opts->out, options);
+      if (s.stale_temporaries_removed > 0 && !opts->quiet)
+        std::cerr << "optbench: removed " << s.stale_temporaries_removed
+                  << " stale *.partial temporaries of killed runs in " << opts->out << "\n";
+      // Failed runs are reported even with --quiet: the exit status alone
+      // would not say which.
+      const std::string failures = failure_report(s);
+      if (!failures.empty()) std::cerr << "optbench: " << failures << "\n";
       if (s.interrupted) {
         std::cerr << "optbench: interrupted: " << s.completed << " runs written now, "
                   << s.skipped << " already complete, "
-                  << (s.selected - s.skipped - s.completed)
+                  << (s.selected - s.skipped - s.completed - s.failed)
                   << " left (in-flight runs abandoned, no partial files); continue with: "
                      "optbench run "
                   << opts->suite << " --out " << opts->out << " --resume\n";
-        return 130;
+        return exit_status(s);
       }
-      if (!opts->quiet)
+      if (!opts->quiet || s.failed > 0)
         std::cerr << "optbench: " << s.completed << " runs written, " << s.skipped
-                  << " already complete; results in " << opts->out << "\n";
-      return 0;
+                  << " already complete, " << s.failed << " failed; results in " << opts->out
+                  << "\n";
+      return exit_status(s);
     };
   });
 }

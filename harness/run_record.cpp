@@ -21,7 +21,9 @@ std::string RunRecord::id() const {
 json run_record_to_json(const RunRecord& r) {
   json budget{{"evaluations", r.budget_evaluations}};
   budget["iterations"] = r.budget_iterations ? json(*r.budget_iterations) : json(nullptr);
-  return {
+  budget["max_evaluation_seconds"] =
+      r.max_evaluation_seconds > 0.0 ? json(r.max_evaluation_seconds) : json(nullptr);
+  json document{
       {"format", run_format},
       {"build", json::parse(r.build_json)},
       {"suite", r.suite},
@@ -37,19 +39,26 @@ json run_record_to_json(const RunRecord& r) {
       {"budget", budget},
       {"run", r.run},
       {"seed", r.seed},
-      {"result",
-       {{"best_value", r.best_value},
-        {"best_x", r.best_x},
-        {"evaluations", r.evaluations},
-        {"iterations", r.iterations},
-        {"stop_reason", r.stop_reason},
-        {"failed_evaluations", r.failed_evaluations},
-        {"first_failure", r.first_failure},
-        {"wall_seconds", r.wall_seconds}}},
-      {"convergence", {{"evaluations", r.trace.evaluations}, {"best", r.trace.best}}},
-      {"per_iteration",
-       {{"evaluations", r.trace.iteration_evaluations}, {"best", r.trace.iteration_best}}},
+      {"status", r.failed ? "failed" : "completed"},
   };
+  if (r.failed) {
+    // No result, trace or best value: nothing that could pass for one.
+    document["error"] = r.error;
+    document["wall_seconds"] = r.wall_seconds;
+    return document;
+  }
+  document["result"] = {{"best_value", r.best_value},
+                        {"best_x", r.best_x},
+                        {"evaluations", r.evaluations},
+                        {"iterations", r.iterations},
+                        {"stop_reason", r.stop_reason},
+                        {"failed_evaluations", r.failed_evaluations},
+                        {"first_failure", r.first_failure},
+                        {"wall_seconds", r.wall_seconds}};
+  document["convergence"] = {{"evaluations", r.trace.evaluations}, {"best", r.trace.best}};
+  document["per_iteration"] = {{"evaluations", r.trace.iteration_evaluations},
+                               {"best", r.trace.iteration_best}};
+  return document;
 }
 
 RunRecord run_record_from_json(const json& d) {
@@ -71,8 +80,20 @@ RunRecord run_record_from_json(const json& d) {
     r.budget_evaluations = d.at("budget").at("evaluations").get<std::int64_t>();
     if (!d.at("budget").at("iterations").is_null())
       r.budget_iterations = d.at("budget").at("iterations").get<std::int64_t>();
+    const json& limit = d.at("budget").value("max_evaluation_seconds", json(nullptr));
+    if (!limit.is_null()) r.max_evaluation_seconds = limit.get<double>();
     r.run = d.at("run").get<int>();
     r.seed = d.at("seed").get<std::uint64_t>();
+    // Files written before "status" existed are completed runs.
+    const std::string status = d.value("status", std::string("completed"));
+    if (status == "failed") {
+      r.failed = true;
+      r.error = d.at("error").get<std::string>();
+      r.wall_seconds = d.at("wall_seconds").get<double>();
+      return r;
+    }
+    if (status != "completed")
+      throw std::runtime_error("status is '" + status + "', expected 'completed' or 'failed'");
     const json& res = d.at("result");
     r.best_value = res.at("best_value").get<double>();
     r.best_x = res.at("best_x").get<std::vector<double>>();
@@ -130,7 +151,8 @@ std::optional<RunRecord> read_run_record(const std::filesystem::path& path,
 }
 
 std::vector<RunRecord> read_all_run_records(const std::filesystem::path& out_dir,
-                                            std::vector<std::string>* skipped) {
+                                            std::vector<std::string>* skipped,
+                                            std::vector<RunRecord>* failed) {
   std::vector<std::filesystem::path> files;
   const auto runs = out_dir / "runs";
   if (std::filesystem::is_directory(runs))
@@ -140,9 +162,12 @@ std::vector<RunRecord> read_all_run_records(const std::filesystem::path& out_dir
   std::vector<RunRecord> records;
   for (const auto& f : files) {
     std::string why;
-    if (auto r = read_run_record(f, &why))
-      records.push_back(std::move(*r));
-    else if (skipped)
+    if (auto r = read_run_record(f, &why)) {
+      if (!r->failed)
+        records.push_back(std::move(*r));
+      else if (failed)
+        failed->push_back(std::move(*r));
+    } else if (skipped)
       skipped->push_back(f.string() + ": " + why);
   }
   return records;

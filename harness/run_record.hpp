@@ -26,6 +26,14 @@ struct RunRecord {
   std::uint64_t seed = 0;
   std::int64_t budget_evaluations = 0;
   std::optional<std::int64_t> budget_iterations;
+  // Suite field max_evaluation_seconds (0: no per-evaluation time limit).
+  double max_evaluation_seconds = 0.0;
+  // A failed run (the optimiser, or anything else inside the run, threw): the
+  // file keeps the identity, configuration and seed, `status` "failed" and the
+  // error message, and no result (best_value etc. stay default and are never
+  // read). Readers of results skip it (read_all_run_records lists it apart).
+  bool failed = false;
+  std::string error;
   std::vector<double> best_x;
   double best_value = 0.0;
   std::int64_t evaluations = 0;
@@ -61,8 +69,10 @@ std::optional<RunRecord> read_run_record(const std::filesystem::path& path,
                                          std::string* why_not = nullptr);
 
 // Every complete record under DIR/runs, sorted by (problem, optimizer, run)
-// in file-name order; incomplete files are skipped (and named in `skipped`).
+// in file-name order; incomplete files are skipped (and named in `skipped`);
+// records of failed runs are never returned, but collected in `failed`.
 std::vector<RunRecord> read_all_run_records(const std::filesystem::path& out_dir,
-                                            std::vector<std::string>* skipped = nullptr);
+                                            std::vector<std::string>* skipped = nullptr,
+                                            std::vector<RunRecord>* failed = nullptr);
 
 }  // namespace optbench

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -170,16 +171,30 @@ void check_only_patterns(const Suite& suite, const std::vector<std::string>& onl
   }
 }
 
-// A stored record counts as done only if it is the same experiment.
+// A stored record counts as done only if it is the same experiment and it
+// completed: a failed run's file is replaced on resume.
 bool record_matches(const RunRecord& r, const Suite& suite, const SuiteProblem& p,
                     const SuiteOptimizer& o, const Job& job) {
-  return r.suite == suite.name && r.problem_label == p.label && r.problem_name == p.name &&
+  return !r.failed && r.suite == suite.name && r.problem_label == p.label &&
+         r.problem_name == p.name &&
          json::parse(r.problem_options_json) == json::parse(p.options_json) &&
          r.optimizer_label == o.label && r.optimizer_name == o.name &&
          json::parse(r.optimizer_parameters_json) == json::parse(o.parameters_json) &&
          r.run == job.run && r.seed == job.seed &&
          r.budget_evaluations == suite.termination.max_evaluations &&
-         r.budget_iterations == suite.termination.max_iterations;
+         r.budget_iterations == suite.termination.max_iterations &&
+         r.max_evaluation_seconds == suite.max_evaluation_seconds;
+}
+
+// The message of whatever a run threw (an optimiser's exception may be of any type).
+std::string current_exception_text() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an exception not derived from std::exception";
+  }
 }
 
 void store_suite_copy(const Suite& suite, const std::filesystem::path& out_dir) {
@@ -212,6 +227,8 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
   check_only_patterns(suite, options.only);
   std::filesystem::create_directories(out_dir);
   store_suite_copy(suite, out_dir);
+  // Temporaries a killed process left behind (never those of a live writer).
+  const int stale_removed = static_cast<int>(remove_stale_temporaries(out_dir));
 
   // One instance of each problem and optimiser, shared by all runs: problems
   // evaluate const and thread-safe, optimisers run const.
@@ -220,10 +237,13 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
     problems.push_back(problem_registry().make(p.name, json::parse(p.options_json)));
   std::vector<std::unique_ptr<Optimizer>> optimizers;
   for (const auto& o : suite.optimizers)
-    optimizers.push_back(optimizer_registry().make(o.name, json::parse(o.parameters_json)));
+    optimizers.push_back(options.make_optimizer
+                             ? options.make_optimizer(o)
+                             : optimizer_registry().make(o.name, json::parse(o.parameters_json)));
   const std::string build = build_info().dump();
 
   RunnerSummary summary;
+  summary.stale_temporaries_removed = stale_removed;
   std::vector<Job> jobs;
   for (std::size_t pi = 0; pi < suite.problems.size(); ++pi)
     for (std::size_t oi = 0; oi < suite.optimizers.size(); ++oi)
@@ -253,6 +273,7 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
   Progress progress(static_cast<int>(jobs.size()), options.quiet);
   std::mutex mutex;  // guards summary, first_error and the callback
   std::exception_ptr first_error;
+  std::vector<std::pair<std::size_t, std::string>> failures;  // (job index, text)
 
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, jobs.size(), 1),
@@ -266,11 +287,22 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
             ConvergenceRecorder recorder;
             InterruptObserver interrupt(flags);
             Observer* observers[] = {&recorder, &interrupt};
+            EvaluatorOptions evaluator_options;
+            evaluator_options.max_evaluation_seconds = suite.max_evaluation_seconds;
             const auto start = Clock::now();
-            const RunResult result = optimize(*optimizers[job.optimizer], *problems[job.problem],
-                                              suite.termination, job.seed, observers);
+            // Anything thrown inside the run fails this run only; the suite
+            // goes on. (An interrupt is not an exception: it ends the run
+            // through the observer, with stop reason "observer".)
+            std::optional<RunResult> result;
+            std::string error;
+            try {
+              result = optimize(*optimizers[job.optimizer], *problems[job.problem],
+                                suite.termination, job.seed, observers, evaluator_options);
+            } catch (...) {
+              error = current_exception_text();
+            }
             const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-            if (result.stop_reason == StopReason::observer) {
+            if (result && result->stop_reason == StopReason::observer) {
               std::lock_guard lock(mutex);
               ++summary.abandoned;
               continue;
@@ -289,19 +321,33 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
             record.seed = job.seed;
             record.budget_evaluations = suite.termination.max_evaluations;
             record.budget_iterations = suite.termination.max_iterations;
-            record.best_x.assign(result.best_x.data(), result.best_x.data() + result.best_x.size());
-            record.best_value = result.best_value;
-            record.evaluations = result.evaluations;
-            record.iterations = result.iterations;
-            record.stop_reason = to_string(result.stop_reason);
-            record.failed_evaluations = result.failed_evaluations;
-            record.first_failure = result.first_failure;
+            record.max_evaluation_seconds = suite.max_evaluation_seconds;
             record.wall_seconds = seconds;
-            record.trace = recorder.trace();
+            if (result) {
+              record.best_x.assign(result->best_x.data(),
+                                   result->best_x.data() + result->best_x.size());
+              record.best_value = result->best_value;
+              record.evaluations = result->evaluations;
+              record.iterations = result->iterations;
+              record.stop_reason = to_string(result->stop_reason);
+              record.failed_evaluations = result->failed_evaluations;
+              record.first_failure = result->first_failure;
+              record.trace = recorder.trace();
+            } else {
+              record.failed = true;
+              record.error = error;
+            }
+            // A failed write (disk full, unwritable folder) is not a run
+            // failure: it stops the suite (the outer catch).
             write_run_record(run_file_path(out_dir, p.label, o.label, job.run), record);
             {
               std::lock_guard lock(mutex);
-              ++summary.completed;
+              if (record.failed) {
+                ++summary.failed;
+                failures.emplace_back(j, record.id() + ": " + record.error);
+              } else {
+                ++summary.completed;
+              }
               if (options.on_run_written) options.on_run_written(record);
             }
             progress.run_done();
@@ -315,8 +361,29 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
       tbb::simple_partitioner());
   progress.finish_line();
   if (first_error) std::rethrow_exception(first_error);
+  std::sort(failures.begin(), failures.end());
+  for (auto& [index, text] : failures) summary.failures.push_back(std::move(text));
   summary.interrupted = interrupt_requested.load() || (options.cancel && options.cancel->load());
   return summary;
+}
+
+std::string failure_report(const RunnerSummary& summary, std::size_t max_listed) {
+  if (summary.failed == 0) return {};
+  std::string text = std::to_string(summary.failed) + " of " +
+                     std::to_string(summary.selected - summary.skipped) +
+                     " runs failed (their files have status \"failed\" and the error, no "
+                     "result; export and report skip them):\n";
+  for (std::size_t i = 0; i < summary.failures.size() && i < max_listed; ++i)
+    text += "  " + summary.failures[i] + "\n";
+  if (summary.failures.size() > max_listed)
+    text += "  ... and " + std::to_string(summary.failures.size() - max_listed) + " more\n";
+  text += "after fixing the cause, --resume re-runs the failed runs";
+  return text;
+}
+
+int exit_status(const RunnerSummary& summary) {
+  if (summary.interrupted) return 130;
+  return summary.failed > 0 ? 3 : 0;
 }
 
 }  // namespace optbench

@@ -16,6 +16,8 @@
 
 namespace optbench {
 
+class Optimizer;
+
 struct RunnerOptions {
   int threads = 0;       // 0: TBB's default (all cores)
   bool resume = false;   // skip runs whose file is complete and matches the suite
@@ -27,8 +29,12 @@ struct RunnerOptions {
   bool handle_sigint = false;
   // Extra stop request (tests); checked like the SIGINT flag.
   std::atomic<bool>* cancel = nullptr;
-  // Called after each run's file is written (from a worker thread, serialised).
+  // Called after each run's file is written (from a worker thread, serialised),
+  // for failed runs too (record.failed).
   std::function<void(const RunRecord&)> on_run_written;
+  // Test hook: builds the optimiser of a suite entry instead of
+  // optimizer_registry() (e.g. one that throws, to test failed runs).
+  std::function<std::unique_ptr<Optimizer>(const SuiteOptimizer&)> make_optimizer;
 };
 
 struct RunnerSummary {
@@ -36,8 +42,20 @@ struct RunnerSummary {
   int skipped = 0;      // already complete (resume)
   int completed = 0;    // run and written now
   int abandoned = 0;    // stopped by an interrupt, not written
+  // Runs that threw (optimiser bug, bad_alloc, ...): written with status
+  // "failed" and the error; not counted in `completed`. `--resume` re-runs them.
+  int failed = 0;
+  std::vector<std::string> failures;  // "problem/optimizer/run: message", in suite order
+  // Stale `*.partial` temporaries of dead processes removed before the runs.
+  int stale_temporaries_removed = 0;
   bool interrupted = false;
 };
+
+// For the command line: how many runs failed, which (at most `max_listed`,
+// with their errors) and that `--resume` re-runs them; empty when none failed.
+std::string failure_report(const RunnerSummary& summary, std::size_t max_listed = 10);
+// Exit status of `optbench run`: 0, 130 when interrupted, 3 when runs failed.
+int exit_status(const RunnerSummary& summary);
 
 RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir,
                         const RunnerOptions& options);

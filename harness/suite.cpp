@@ -134,8 +134,8 @@ Suite parse_suite(const json& document) {
   const std::string root = "suite";
   require_object(document, root);
   check_keys(document, root,
-             {"name", "description", "master_seed", "runs", "budget", "targets", "problems",
-              "optimizers"});
+             {"name", "description", "master_seed", "runs", "budget", "max_evaluation_seconds",
+              "targets", "problems", "optimizers"});
   Suite suite;
   suite.name = require_label(require(document, root, "name"), root + ".name");
   if (document.contains("description"))
@@ -159,6 +159,20 @@ Suite parse_suite(const json& document) {
   if (budget.contains("iterations") && !budget.at("iterations").is_null())
     suite.termination.max_iterations = require_integer(
         budget.at("iterations"), budget_path + ".iterations", 1, std::int64_t{1} << 40);
+
+  if (document.contains("max_evaluation_seconds")) {
+    const std::string path = root + ".max_evaluation_seconds";
+    const json& limit = document.at("max_evaluation_seconds");
+    if (!limit.is_number())
+      throw ConfigError(path + " must be a number of seconds, got " + type_name(limit) + " " +
+                        limit.dump());
+    const double seconds = limit.get<double>();
+    // JSON has no NaN or infinity literal, but an overflowing literal is
+    // rejected by the parser and a huge one is still finite: check anyway.
+    if (!std::isfinite(seconds) || !(seconds > 0.0))
+      throw ConfigError(path + " = " + limit.dump() + " must be finite and > 0 (seconds)");
+    suite.max_evaluation_seconds = seconds;
+  }
 
   std::vector<double> default_targets;
   if (document.contains("targets"))
@@ -246,10 +260,15 @@ json suite_to_json(const Suite& suite) {
         {{"label", o.label}, {"name", o.name}, {"parameters", json::parse(o.parameters_json)}});
   json budget{{"evaluations", suite.termination.max_evaluations}};
   if (suite.termination.max_iterations) budget["iterations"] = *suite.termination.max_iterations;
-  return {{"name", suite.name},         {"description", suite.description},
-          {"master_seed", suite.master_seed}, {"runs", suite.runs},
-          {"budget", budget},           {"problems", problems},
-          {"optimizers", optimizers}};
+  json canonical{{"name", suite.name},         {"description", suite.description},
+                 {"master_seed", suite.master_seed}, {"runs", suite.runs},
+                 {"budget", budget},           {"problems", problems},
+                 {"optimizers", optimizers}};
+  // Only when set, so results directories written before the field existed
+  // still match their suite on --resume.
+  if (suite.max_evaluation_seconds > 0.0)
+    canonical["max_evaluation_seconds"] = suite.max_evaluation_seconds;
+  return canonical;
 }
 
 std::uint64_t derive_run_seed(std::uint64_t master_seed, const std::string& problem_label,

@@ -35,6 +35,9 @@ struct Suite {
   std::uint64_t master_seed = 0;
   int runs = 0;
   Termination termination;  // budget (+ optional iteration limit); no target stop
+  // Per-evaluation wall-clock limit in seconds (EvaluatorOptions); 0: none.
+  // Suite field "max_evaluation_seconds": optional, finite, > 0.
+  double max_evaluation_seconds = 0.0;
   std::vector<SuiteProblem> problems;
   std::vector<SuiteOptimizer> optimizers;
 };

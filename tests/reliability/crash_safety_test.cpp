@@ -173,8 +173,10 @@ TEST(CrashSafety, KilledAndResumedSuiteEqualsUninterruptedRun) {
     EXPECT_EQ(actual.at(path), document) << path;
   }
   EXPECT_EQ(read_text(resumed / "suite.json"), read_text(reference / "suite.json"));
-  // Temporaries left by a kill during a write are ignored by every reader;
-  // they are reported here so the count shows up in the test log.
+  // Temporaries left by a kill during a write are ignored by every reader,
+  // and the next `optbench run` removes those of dead processes (F2): after
+  // the final resume none is left.
+  EXPECT_EQ(partial_files, 0) << "stale *.partial files survived the final resume";
   RecordProperty("kills_landed", kills_landed);
   RecordProperty("leftover_partial_files", partial_files);
   std::cout << "kills landed: " << kills_landed << ", leftover *.partial files: " << partial_files
