@@ -107,6 +107,13 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   gain.noalias() = b.transpose() * p;
   gain /= input_weight;
   const Eigen::Matrix<double, N, N> closed = a - b * gain;
+  // The hot path (why == nullptr) only needs "Hurwitz or not": a proof from
+  // powers of exp(closed h) is cheaper than the eigenvalues, which are
+  // computed when it fails and whenever a diagnosis is wanted.
+  if (!why && cd::proves_hurwitz<N>(closed)) {
+    max_real = -std::numeric_limits<double>::infinity();  // not computed
+    return true;
+  }
   max_real = cd::max_real_eigenvalue<N>(closed);
   if (!(max_real < 0.0)) {
     if (why) *why = "Riccati solution not stabilising (max Re eig = " + std::to_string(max_real) + ")";

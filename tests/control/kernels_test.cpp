@@ -97,6 +97,30 @@ TEST(MaxRealEigenvalue, NonFiniteInputReadsAsUnstable) {
   EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
 }
 
+TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {
+  optbench::Rng rng(9);
+  int proved = 0, stable = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 1 + trial % 12;
+    Dyn a = random_matrix(rng, n, 1.0);
+    // Shift so that the spectrum straddles the axis in about half the cases.
+    const double shift = eigen_max_real(a) + rng.uniform(-2.0, 0.5);
+    a -= shift * Dyn::Identity(n, n);
+    const double max_real = eigen_max_real(a);
+    const bool claim = cd::proves_hurwitz<Eigen::Dynamic>(a);
+    if (max_real >= 0.0) EXPECT_FALSE(claim) << "max Re = " << max_real;
+    if (max_real < 0.0) ++stable;
+    proved += claim;
+  }
+  EXPECT_GT(proved, stable / 2);  // it is useful, not only safe
+  // Marginal cases: a pure rotation, an integrator, NaN.
+  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{0.0, 1.0}, {-1.0, 0.0}}));
+  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 0.0}, {0.0, 0.0}}));
+  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(
+      Dyn{{-1.0, std::numeric_limits<double>::quiet_NaN()}, {0.0, -1.0}}));
+  EXPECT_TRUE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 100.0}, {0.0, -2.0}}));
+}
+
 TEST(GaussJordan, InverseAndLogDeterminant) {
   optbench::Rng rng(8);
   for (int trial = 0; trial < 200; ++trial) {

@@ -212,6 +212,10 @@ TEST(Fitness, StabilityProofGivesTheSameFitnessAsTheEigenvalues) {
     const Fitness full = evaluator.evaluate(w, FitnessDetail::with_eigenvalues);
     ASSERT_EQ(fast.outcome, full.outcome) << z.transpose();
     EXPECT_EQ(fast.f, full.f) << z.transpose();
+    // The inner loop's Hurwitz proof on the hot path decides as the
+    // eigenvalues of design_controller do.
+    const bool designed = design_controller(mettler_r50(), w).status == DesignStatus::ok;
+    EXPECT_EQ(designed, fast.outcome != Fitness::Outcome::design_failed) << z.transpose();
     if (full.outcome == Fitness::Outcome::ok) {
       ++stable;
       EXPECT_TRUE(full.max_real_eig_computed);

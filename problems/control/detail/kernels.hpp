@@ -407,6 +407,27 @@ Eigen::Matrix<double, N, N> expm(const Eigen::Matrix<double, N, N>& a) {
   return result;
 }
 
+// True when powers of E = exp(a h), h = 1/||a||_1, prove every eigenvalue of
+// a to have a negative real part: the spectral radius of E is at most
+// ||E^m||^(1/m) in any norm, so ||E^m||_1 < 1/2 for some m = 2^k, k <=
+// max_squarings, gives rho(E) < 1. False means "not proved" (slow modes,
+// large transients, instability), not "unstable": callers then compute the
+// eigenvalues. With ||a h|| = 1 the exponential needs no squaring, and the
+// horizon m h reaches 2^14 / ||a||_1.
+template <int N>
+bool proves_hurwitz(const Eigen::Matrix<double, N, N>& a, int max_squarings = 14) {
+  const double norm = norm1(a);
+  if (!(norm > 0.0) || !std::isfinite(norm)) return false;
+  Eigen::Matrix<double, N, N> power = expm<N>(a / norm);
+  for (int k = 0; k <= max_squarings; ++k) {
+    if (k > 0) power = (power * power).eval();
+    const double power_norm = norm1(power);
+    if (power_norm < 0.5) return true;
+    if (!(power_norm < 1e150)) return false;  // growing (or NaN): leave it to the eigenvalues
+  }
+  return false;
+}
+
 }  // namespace optbench::control::detail
 
 namespace optbench::control::detail {
