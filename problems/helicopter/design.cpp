@@ -128,10 +128,10 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
 // 3-state ones with a known solution: the symmetric root locus
 // 1 + (q/r) G(-s) G(s) = 0, G = 1/s^3, puts the optimal poles on the
 // 3rd-order Butterworth pattern of radius w = (q/r)^(1/6), i.e. the closed
-// loop s^3 + 2w s^2 + 2w^2 s + w^3 (Anderson & Moore, "Optimal Control:
-// Linear Quadratic Methods", 1990, section 5.4; Kailath, "Linear Systems",
-// 1980, on chains of integrators). Solving the six scalar Riccati equations
-// of the chain (x_p, p, v) for that gain gives
+// loop s^3 + 2w s^2 + 2w^2 s + w^3 (the symmetric root locus and Butterworth
+// pole patterns of the optimal regulator: Kwakernaak & Sivan, "Linear Optimal
+// Control Systems", Wiley 1972, chapter 3). Solving the six scalar Riccati
+// equations of the chain (x_p, p, v) for that gain gives (our derivation)
 //   P = r [2w^5 2w^4 w^3; 2w^4 3w^3 2w^2; w^3 2w^2 2w],  a = -(P_{v,:}/r) x.
 // Exact (no iteration), and the closed loop is stable for every finite w > 0.
 // The general solver is checked against it in tests/helicopter.
@@ -366,7 +366,8 @@ Fitness FitnessEvaluator::evaluate(const Weights& weights, FitnessDetail detail)
     // transition matrix inside step_costs, far cheaper than the 20x20
     // eigenvalues; those are computed when the proof fails (slow modes,
     // large transients, instability) or when the caller wants them.
-    const auto unstable_or_costs = [&](double max_real, Fitness& out) {
+    // True (and max_real recorded) for a stable loop; else out is the penalty.
+    const auto keep_if_stable = [&](double max_real, Fitness& out) {
       if (!std::isfinite(max_real) || max_real >= -stability_margin) {
         out = penalised(Fitness::Outcome::unstable, max_real);
         return false;
@@ -378,12 +379,12 @@ Fitness FitnessEvaluator::evaluate(const Weights& weights, FitnessDetail detail)
     Fitness out;
     StepCosts costs;
     if (detail == FitnessDetail::with_eigenvalues) {
-      if (!unstable_or_costs(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
+      if (!keep_if_stable(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
       costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
     } else {
       costs = step_costs(core.a_closed, core.c_input, sample_time, samples, stability_margin);
       if (!costs.computed) {
-        if (!unstable_or_costs(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
+        if (!keep_if_stable(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
         costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
       }
     }
