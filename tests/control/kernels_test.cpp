@@ -108,7 +108,9 @@ TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {
     a -= shift * Dyn::Identity(n, n);
     const double max_real = eigen_max_real(a);
     const bool claim = cd::proves_hurwitz<Eigen::Dynamic>(a);
-    if (max_real >= 0.0) EXPECT_FALSE(claim) << "max Re = " << max_real;
+    if (max_real >= 0.0) {
+      EXPECT_FALSE(claim) << "max Re = " << max_real;
+    }
     if (max_real < 0.0) ++stable;
     proved += claim;
   }

@@ -185,7 +185,9 @@ TEST(Fitness, AlwaysFiniteOverTheBoxIncludingCorners) {
     switch (f.outcome) {
       case Fitness::Outcome::ok:
         ++stable;
-        if (f.max_real_eig_computed) EXPECT_LT(f.max_real_eig, -1e-6);
+        if (f.max_real_eig_computed) {
+          EXPECT_LT(f.max_real_eig, -1e-6);
+        }
         break;
       case Fitness::Outcome::unstable:
         ++unstable;
@@ -221,7 +223,9 @@ TEST(Fitness, StabilityProofGivesTheSameFitnessAsTheEigenvalues) {
       EXPECT_TRUE(full.max_real_eig_computed);
       if (!fast.max_real_eig_computed) ++proved;
     }
-    if (full.outcome == Fitness::Outcome::unstable) EXPECT_EQ(fast.max_real_eig, full.max_real_eig);
+    if (full.outcome == Fitness::Outcome::unstable) {
+      EXPECT_EQ(fast.max_real_eig, full.max_real_eig);
+    }
   }
   EXPECT_GT(stable, 0);
   EXPECT_GT(proved, 0);
