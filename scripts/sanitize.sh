@@ -1,38 +1,81 @@
 #!/usr/bin/env bash
-# Builds the test suite with AddressSanitizer + UndefinedBehaviorSanitizer
-# (root CMakeLists.txt option OPTBENCH_SANITIZE: -fsanitize=address,undefined
-# -fno-sanitize-recover=all) at -O1 and runs it; any sanitizer report aborts
-# its test, so ctest and this script fail.
+# Builds the tests with AddressSanitizer + UndefinedBehaviorSanitizer (root
+# CMakeLists.txt option OPTBENCH_SANITIZE: -fsanitize=address,undefined
+# -fno-sanitize-recover=all) at -O1 with line tables and runs them; any sanitizer report aborts
+# its test, so ctest and this script fail. scripts/test.sh (CI) runs it after
+# the Release tests.
 #
-#   scripts/sanitize.sh                       # build/asan, all test executables
+#   scripts/sanitize.sh                       # build/asan, the CI subset below
 #   OPTBENCH_ASAN_DIR=/tmp/asan scripts/sanitize.sh
-#   OPTBENCH_ASAN_FILTER='^(core|harness)' scripts/sanitize.sh   # ctest -R subset
+#   OPTBENCH_ASAN_TARGETS=all OPTBENCH_ASAN_EXCLUDE= scripts/sanitize.sh   # everything
+#   OPTBENCH_ASAN_FILTER='^Runner' scripts/sanitize.sh                     # ctest -R subset
 #
+# What CI runs under the sanitizers (defaults; measured in results/reliability.md):
+# - Built: only the test executables of the modules below and `optbench`
+#   (the crash-safety tests run it), not the benchmarks and not paper_tests.
+# - Run: every test of core, control, helicopter, sysid, harness, reliability
+#   and the fuzz corpus replay, except the ones listed in OPTBENCH_ASAN_EXCLUDE's
+#   default. Those repeat, at 3-10x the cost under ASan, an optimisation or a
+#   sweep that a cheaper test of the same code already runs instrumented:
+#     (none excluded yet; see the default below)
+#   paper_tests (problems/helicopter/flight: closed-loop flight simulations
+#   and the Monte Carlo) is not built here: the same closed-loop and design
+#   code is exercised instrumented by helicopter_tests and the
+#   `HelicopterRobustness` reliability tests.
+#
+# Compiler: clang++ when installed (scripts/test.sh installs it for this
+# stage), else g++. Measured on the heaviest translation unit
+# (problems/helicopter/design.cpp, -O1, ASan+UBSan): clang 53 s, GCC 108 s; the
+# whole GCC build did not fit CI's 20 minutes (results/reliability.md).
+# Line tables only (-gline-tables-only / -g1: reports still name function,
+# file and line) instead of -g: full debug information of the Eigen-heavy
+# translation units made the build 2.7x slower (control.cpp with GCC: 284 s
+# with -g, 106 s with -g1). OPTBENCH_ASAN_CXX=g++ forces GCC.
 # Warnings are not errors here: the Release build of scripts/test.sh checks
-# them, and GCC warns spuriously under -fsanitize. -O1 keeps the instrumented
-# build and its run short enough for CI (2 cores); tests that only repeat a
-# heavy optimisation covered by a cheaper test may be excluded with
-# OPTBENCH_ASAN_EXCLUDE (ctest -E).
+# them, and compilers warn spuriously under -fsanitize.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${OPTBENCH_ASAN_DIR:-build/asan}
 jobs=${OPTBENCH_JOBS:-$(nproc)}
+default_targets="core_tests control_tests helicopter_tests sysid_tests harness_tests reliability_tests fuzz_corpus_tests optbench"
+targets=${OPTBENCH_ASAN_TARGETS:-$default_targets}
+exclude=${OPTBENCH_ASAN_EXCLUDE-}
 started=$(date +%s)
+cxx=${OPTBENCH_ASAN_CXX:-}
+if [[ -z $cxx ]]; then
+  if command -v clang++ >/dev/null; then cxx=clang++; else cxx=g++; fi
+fi
+case $($cxx --version | head -1) in
+  *clang*) debug=-gline-tables-only ;;
+  *) debug=-g1 ;;
+esac
+echo "sanitize.sh: $cxx $debug -O1 -fsanitize=address,undefined into $build_dir"
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DOPTBENCH_SANITIZE=ON \
+cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug" -DOPTBENCH_SANITIZE=ON \
   -DOPTBENCH_BUILD_BENCH=OFF -DOPTBENCH_WERROR=OFF >/dev/null
-cmake --build "$build_dir" -j"$jobs"
+if [[ $targets == all ]]; then
+  cmake --build "$build_dir" -j"$jobs"
+else
+  # shellcheck disable=SC2086  # a list of target names
+  cmake --build "$build_dir" -j"$jobs" --target $targets
+fi
 built=$(date +%s)
 
 # halt_on_error: the first report ends the process with a non-zero status.
-# detect_leaks: LeakSanitizer runs at exit (needs ptrace-free /proc; works in
-# the CI container). abort_on_error makes a report look like a crash to ctest.
+# detect_leaks: LeakSanitizer runs at exit (works in the CI container, see
+# results/reliability.md). abort_on_error makes a report look like a crash to ctest.
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
-ctest_args=(--test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 600)
+ctest_args=(--test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 900)
 [[ -n ${OPTBENCH_ASAN_FILTER:-} ]] && ctest_args+=(-R "$OPTBENCH_ASAN_FILTER")
-[[ -n ${OPTBENCH_ASAN_EXCLUDE:-} ]] && ctest_args+=(-E "$OPTBENCH_ASAN_EXCLUDE")
+# Test executables that were not built (paper_tests) register a placeholder
+# test "<exe>_NOT_BUILT"; it is not a test of this stage.
+if [[ $targets == all ]]; then
+  [[ -n $exclude ]] && ctest_args+=(-E "$exclude")
+else
+  ctest_args+=(-E "_NOT_BUILT${exclude:+|$exclude}")
+fi
 ctest "${ctest_args[@]}"
 finished=$(date +%s)
 echo "sanitize.sh: build $((built - started)) s, tests $((finished - built)) s"

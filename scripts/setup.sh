@@ -12,6 +12,11 @@ packages=(
 if [[ "${OPTBENCH_SETUP_EXTRAS:-0}" == 1 ]]; then
   packages+=(libpagmo-dev clang libclang-rt-14-dev)
 fi
+# clang for the sanitizer build of scripts/test.sh (twice as fast to compile
+# as GCC under ASan+UBSan; see scripts/sanitize.sh).
+if [[ "${OPTBENCH_SETUP_SANITIZER:-0}" == 1 ]]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
