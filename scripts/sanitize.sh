@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the tests with AddressSanitizer + UndefinedBehaviorSanitizer (root
 # CMakeLists.txt option OPTBENCH_SANITIZE: -fsanitize=address,undefined
-# -fno-sanitize-recover=all) at -O1 with line tables and runs them; any sanitizer report aborts
-# its test, so ctest and this script fail. scripts/test.sh (CI) runs it after
+# -fno-sanitize-recover=all) at -O1 with line tables and runs them; any
+# sanitizer report aborts its test, so ctest and this script fail. scripts/test.sh (CI) runs it after
 # the Release tests.
 #
 #   scripts/sanitize.sh                       # build/asan, the CI subset below
@@ -13,15 +13,18 @@
 # What CI runs under the sanitizers (defaults; measured in results/reliability.md):
 # - Built: only the test executables of the modules below and `optbench`
 #   (the crash-safety tests run it), not the benchmarks and not paper_tests.
-# - Run: every test of core, control, helicopter, sysid, harness, reliability
-#   and the fuzz corpus replay, except the ones listed in OPTBENCH_ASAN_EXCLUDE's
-#   default. Those repeat, at 3-10x the cost under ASan, an optimisation or a
-#   sweep that a cheaper test of the same code already runs instrumented:
-#     (none excluded yet; see the default below)
-#   paper_tests (problems/helicopter/flight: closed-loop flight simulations
-#   and the Monte Carlo) is not built here: the same closed-loop and design
-#   code is exercised instrumented by helicopter_tests and the
-#   `HelicopterRobustness` reliability tests.
+# - Run: every test of those executables (core, control, helicopter, sysid,
+#   harness, reliability, fuzz corpus replay); none is excluded by default
+#   (OPTBENCH_ASAN_EXCLUDE is empty): the whole run took 95 s of the stage.
+#   If CI time ever needs it, the slowest is
+#   Identification.NoiseFreeDataGivesTrueParametersWithinOnePercent (71 s
+#   under ASan, bounds the -j2 test time).
+# - Not built: paper_tests (the paper reproduction: flight simulations of
+#   problems/helicopter/flight and the model-uncertainty Monte Carlo). Its
+#   libraries are compiled instrumented (optbench links them) but no test
+#   here drives them; the design chain underneath is covered by
+#   helicopter_tests and the HelicopterRobustness reliability tests. Add it
+#   with OPTBENCH_ASAN_TARGETS="... paper_tests" when CI time allows.
 #
 # Compiler: clang++ when installed (scripts/test.sh installs it for this
 # stage), else g++. Measured on the heaviest translation unit
