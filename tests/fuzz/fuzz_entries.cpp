@@ -1,7 +1,11 @@
 #include "tests/fuzz/fuzz_entries.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -92,12 +96,34 @@ void parameters(std::string_view bytes) {
   });
 }
 
+// A comma-separated vector as `optbench evaluate --x` takes it. An accepted
+// list is non-empty, finite, has one value per comma + 1, and reads back the
+// same when printed with 17 significant digits.
+void cli_lists(std::string_view bytes) {
+  const std::string text(bytes);
+  expect_value_or_config_error([&] {
+    const std::vector<double> values = parse_number_list("--x", text);
+    const auto commas = static_cast<std::size_t>(std::count(text.begin(), text.end(), ','));
+    if (values.size() != commas + 1) throw std::logic_error("parse_number_list lost an item");
+    std::string printed;
+    for (const double v : values) {
+      if (!std::isfinite(v)) throw std::logic_error("parse_number_list returned non-finite");
+      char item[40];
+      std::snprintf(item, sizeof item, "%.17g", v);
+      printed += (printed.empty() ? "" : ",") + std::string(item);
+    }
+    if (parse_number_list("--x", printed) != values)
+      throw std::logic_error("parse_number_list does not round-trip");
+  });
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {{"suite_file", &suite_file},
                                           {"model_file", &model_file},
                                           {"flight_record", &flight_record},
                                           {"cli_values", &cli_values},
-                                          {"parameters", &parameters}};
+                                          {"parameters", &parameters},
+                                          {"cli_lists", &cli_lists}};
   return all;
 }
 
