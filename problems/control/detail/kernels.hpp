@@ -227,10 +227,11 @@ inline double max_real_eigenvalue_2x2(double a, double b, double c, double d) {
 // need (Golub & Van Loan 2013, Algorithms 7.5.1-7.5.2; the window
 // restriction, deflation test and exceptional shifts after 10 and 20
 // iterations as in LAPACK's dlahqr, Anderson et al., "LAPACK Users' Guide",
-// 3rd ed., SIAM 1999). About 3x faster than Eigen::EigenSolver for the
+// 3rd ed., SIAM 1999). About 2x faster than Eigen::EigenSolver for the
 // 11- and 20-state loops of the helicopter fitness, which only needs the
-// largest real part. Returns +inf for a non-finite input or when the
-// iteration does not converge (30 n steps), so callers see "unstable".
+// largest real part. Returns +inf for a non-finite input or when a window
+// does not deflate within dlahqr's budget of 30 max(10, n) steps, so callers
+// see "unstable".
 template <int N>
 double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -244,8 +245,8 @@ double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
   if (scale == 0.0) return 0.0;
   double largest = -inf;
   int hi = n - 1;
-  int iterations = 0;
-  int total = 0;
+  int iterations = 0;  // since the last deflation
+  const int budget = 30 * std::max(10, n);
   while (hi >= 0) {
     // Deflation: the lowest l whose subdiagonal entry is negligible.
     int l = hi;
@@ -270,14 +271,18 @@ double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
       iterations = 0;
       continue;
     }
-    if (++total > 30 * n) return inf;
-    ++iterations;
+    if (++iterations > budget) return inf;
     // Sum and product of the two shifts: the eigenvalues of the trailing 2x2
-    // block, or dlahqr's exceptional shifts when the window stagnates.
+    // block, or, every 10th step without deflation, dlahqr's exceptional
+    // shifts, alternately from the bottom and the top of the window (they
+    // break the cycles that plain Francis steps can fall into, e.g. with
+    // repeated eigenvalues).
     double shift_sum, shift_product;
-    if (iterations == 10 || iterations == 20) {
-      const double w = std::abs(h(hi, hi - 1)) + std::abs(h(hi - 1, hi - 2));
-      const double centre = h(hi, hi) + 0.75 * w;
+    if (iterations % 10 == 0) {
+      const bool from_top = iterations % 20 == 0;
+      const double w = from_top ? std::abs(h(l + 1, l)) + std::abs(h(l + 2, l + 1))
+                                : std::abs(h(hi, hi - 1)) + std::abs(h(hi - 1, hi - 2));
+      const double centre = (from_top ? h(l, l) : h(hi, hi)) + 0.75 * w;
       shift_sum = 2.0 * centre;
       shift_product = centre * centre + 0.4375 * w * w;
     } else {
