@@ -38,6 +38,13 @@ find_package(Boost 1.70 REQUIRED)
 add_library(optbench_warnings INTERFACE)
 target_compile_options(optbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${OPTBENCH_WERROR}>:-Werror>)
+# GCC 12 warns "'__Y' may be used uninitialized" from inside its own AVX-512
+# intrinsic headers (the deliberate `__m512d __Y = __Y;` idiom; a known false
+# positive, gone in GCC 13), hundreds of times per Eigen translation unit.
+if(OPTBENCH_SIMD_LEVEL STREQUAL AVX512 AND CMAKE_CXX_COMPILER_ID STREQUAL GNU
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(optbench_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(OPTBENCH_SANITIZE)
   target_compile_options(optbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
