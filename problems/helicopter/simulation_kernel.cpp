@@ -19,6 +19,7 @@
 #include <immintrin.h>
 
 #include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/detail/small_gemm.hpp"
 
 namespace optbench::heli {
 
@@ -173,6 +174,20 @@ ItaeKernel best_itae_kernel() {
 
 namespace {
 
+// dst = lhs * rhs for the products below: control::detail::small_gemm where
+// the build targets AVX-512 (its header says why), Eigen's product elsewhere.
+// dst must not overlap lhs or rhs.
+template <class Dst, class Lhs, class Rhs>
+inline void multiply(Dst&& dst, const Lhs& lhs, const Rhs& rhs) {
+#if OPTBENCH_HAS_SMALL_GEMM
+  control::detail::small_gemm(static_cast<int>(lhs.rows()), static_cast<int>(lhs.cols()),
+                              static_cast<int>(rhs.cols()), lhs.data(), lhs.outerStride(),
+                              rhs.data(), rhs.outerStride(), dst.data(), dst.outerStride());
+#else
+  dst.noalias() = lhs * rhs;
+#endif
+}
+
 // Phi = exp(A dt), its powers Phi^(2^i) up to 2^top <= b, and Phi^b.
 struct TransitionPowers {
   M20 phi;
@@ -186,12 +201,16 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
   out.of_two[0] = out.phi;
   out.top = 0;
   while ((2 << out.top) <= b) {
-    out.of_two[out.top + 1].noalias() = out.of_two[out.top] * out.of_two[out.top];
+    multiply(out.of_two[out.top + 1], out.of_two[out.top], out.of_two[out.top]);
     ++out.top;
   }
   out.block = out.of_two[out.top];
   for (int i = out.top - 1, rest = b - (1 << out.top); i >= 0; --i)
-    if (rest & (1 << i)) out.block = (out.block * out.of_two[i]).eval();
+    if (rest & (1 << i)) {
+      M20 product;
+      multiply(product, out.block, out.of_two[i]);
+      out.block = product;
+    }
 }
 
 // Stability certificate: rho(Phi) <= ||Phi^m||^(1/m) in any norm, so
@@ -209,7 +228,11 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
 bool certify_stable(const M20& phi_block, double margin, double dt) {
   M20 check = phi_block;
   for (int k = 0, m = b; k <= 9; ++k, m *= 2) {
-    if (k > 0) check = (check * check).eval();
+    if (k > 0) {
+      M20 square;
+      multiply(square, check, check);
+      check = square;
+    }
     const double bound = 0.5 * std::exp(-margin * dt * m);
     const double norm = control::detail::norm1(check);
     if (norm < bound) return true;
@@ -245,12 +268,11 @@ using InputRows = Eigen::Matrix<double, 4 * b, n>;
 void stack_output_rows(const TransitionPowers& powers, const M4x20& c_input,
                        PositionRows& positions, InputRows& inputs) {
   positions.topRows<3>() = powers.phi.middleRows<3>(position_row);
-  inputs.topRows<4>().noalias() = c_input * powers.phi;
+  multiply(inputs.topRows<4>(), c_input, powers.phi);
   for (int filled = 1, i = 0; filled < b; filled *= 2, ++i) {
     const int m = std::min(filled, b - filled);
-    positions.middleRows(3 * filled, 3 * m).noalias() =
-        positions.topRows(3 * m) * powers.of_two[i];
-    inputs.middleRows(4 * filled, 4 * m).noalias() = inputs.topRows(4 * m) * powers.of_two[i];
+    multiply(positions.middleRows(3 * filled, 3 * m), positions.topRows(3 * m), powers.of_two[i]);
+    multiply(inputs.middleRows(4 * filled, 4 * m), inputs.topRows(4 * m), powers.of_two[i]);
   }
 }
 
@@ -261,7 +283,7 @@ using BlockStarts = Eigen::Matrix<double, n, 3 * max_blocks>;
 void block_starts(const M20& phi_block, const M20x3& x_ss, int blocks, BlockStarts& starts) {
   starts.leftCols<3>() = -x_ss;
   for (int s = 1; s < blocks; ++s)
-    starts.middleCols<3>(3 * s).noalias() = phi_block * starts.middleCols<3>(3 * (s - 1));
+    multiply(starts.middleCols<3>(3 * s), phi_block, starts.middleCols<3>(3 * (s - 1)));
 }
 
 // Effort: per block, sum_j |d + C_d Phi^j s|^2 = b |d|^2 + 2 (sum_j C_d Phi^j)' d . s
@@ -275,7 +297,7 @@ double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
   M20x3 linear;  // column e: 2 (sum_j C_d Phi^j)' d_e
   linear.noalias() = 2.0 * input_sum.transpose() * d;
   BlockStarts gram_starts;
-  gram_starts.leftCols(3 * blocks).noalias() = input_gram * starts.leftCols(3 * blocks);
+  multiply(gram_starts.leftCols(3 * blocks), input_gram, starts.leftCols(3 * blocks));
   double effort = 0.0;
   for (int s = 0; s < blocks; ++s)
     for (int e = 0; e < 3; ++e) {
