@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 
+#include "optbench/control/detail/small_gemm.hpp"
+
 namespace optbench::control::detail {
 
 // Why a Riccati solve failed; `ok` when P is the stabilising solution.
@@ -161,6 +163,12 @@ Eigen::Matrix<double, N, M> solve_general(const Eigen::Matrix<double, N, N>& a,
     double unused = 0.0;
     if (gauss_jordan_inverse_padded<padded_rows(N), N>(inverse, unused, false)) {
       Eigen::Matrix<double, N, M> x;
+#if OPTBENCH_HAS_SMALL_GEMM
+      if constexpr (N <= 24 && M != Eigen::Dynamic) {
+        small_gemm(N, N, M, inverse.data(), inverse.outerStride(), b.data(), N, x.data(), N);
+        return x;
+      }
+#endif
       x.noalias() = inverse.template topRows<N>() * b;
       return x;
     }
@@ -434,6 +442,23 @@ double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
   return largest;
 }
 
+// a * b. Fixed sizes up to 24 go through small_gemm.hpp's register kernel
+// on AVX-512 builds (Eigen's blocked GEMM repacks both operands on every
+// call, which at these sizes costs more than the arithmetic); dynamic sizes
+// and other builds use Eigen's product.
+template <int N>
+Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
+                                           const Eigen::Matrix<double, N, N>& b) {
+#if OPTBENCH_HAS_SMALL_GEMM
+  if constexpr (N != Eigen::Dynamic && N <= 24) {
+    Eigen::Matrix<double, N, N> c;
+    small_gemm(N, N, N, a.data(), N, b.data(), N, c.data(), N);
+    return c;
+  }
+#endif
+  return a * b;
+}
+
 // Matrix exponential by scaling and squaring with diagonal Pade approximants
 // of degree 3, 5, 7, 9 or 13 chosen from the 1-norm (Higham 2005, "The
 // scaling and squaring method for the matrix exponential revisited", SIAM J.
@@ -449,16 +474,16 @@ Eigen::Matrix<double, N, N> expm(const Eigen::Matrix<double, N, N>& a) {
 
   auto pade_low = [&](const double* bc, int degree, const Mat& x) {
     // U = x * sum b_{2j+1} x^{2j}, V = sum b_{2j} x^{2j}
-    const Mat x2 = x * x;
+    const Mat x2 = square_product<N>(x, x);
     Mat even_power = ident;
     Mat u_inner = bc[1] * ident;
     Mat v = bc[0] * ident;
     for (int j = 2; j <= degree; j += 2) {
-      even_power = (even_power * x2).eval();
+      even_power = square_product<N>(even_power, x2);
       v += bc[j] * even_power;
       u_inner += bc[j + 1] * even_power;
     }
-    const Mat u = x * u_inner;
+    const Mat u = square_product<N>(x, u_inner);
     return Mat(solve_general<N, N>(v - u, v + u));
   };
 
@@ -483,19 +508,19 @@ Eigen::Matrix<double, N, N> expm(const Eigen::Matrix<double, N, N>& a) {
   int squarings = 0;
   if (norm > theta13) squarings = static_cast<int>(std::ceil(std::log2(norm / theta13)));
   const Mat x = a * std::ldexp(1.0, -squarings);
-  const Mat x2 = x * x;
-  const Mat x4 = x2 * x2;
-  const Mat x6 = x4 * x2;
+  const Mat x2 = square_product<N>(x, x);
+  const Mat x4 = square_product<N>(x2, x2);
+  const Mat x6 = square_product<N>(x4, x2);
   const Mat u_high = b13[13] * x6 + b13[11] * x4 + b13[9] * x2;
   const Mat u_low = b13[7] * x6 + b13[5] * x4 + b13[3] * x2 + b13[1] * ident;
-  Mat u_inner = x6 * u_high;
+  Mat u_inner = square_product<N>(x6, u_high);
   u_inner += u_low;
-  const Mat u = x * u_inner;
+  const Mat u = square_product<N>(x, u_inner);
   const Mat v_high = b13[12] * x6 + b13[10] * x4 + b13[8] * x2;
-  Mat v = x6 * v_high;
+  Mat v = square_product<N>(x6, v_high);
   v += b13[6] * x6 + b13[4] * x4 + b13[2] * x2 + b13[0] * ident;
   Mat result = solve_general<N, N>(v - u, v + u);
-  for (int s = 0; s < squarings; ++s) result = (result * result).eval();
+  for (int s = 0; s < squarings; ++s) result = square_product<N>(result, result);
   return result;
 }
 
@@ -512,7 +537,7 @@ bool proves_hurwitz(const Eigen::Matrix<double, N, N>& a, int max_squarings = 14
   if (!(norm > 0.0) || !std::isfinite(norm)) return false;
   Eigen::Matrix<double, N, N> power = expm<N>(a / norm);
   for (int k = 0; k <= max_squarings; ++k) {
-    if (k > 0) power = (power * power).eval();
+    if (k > 0) power = square_product<N>(power, power);
     const double power_norm = norm1(power);
     if (power_norm < 0.5) return true;
     if (!(power_norm < 1e150)) return false;  // growing (or NaN): leave it to the eigenvalues
