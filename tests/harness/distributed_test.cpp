@@ -13,7 +13,6 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +24,7 @@
 #include "optbench/harness/runner.hpp"
 #include "optbench/optimizers/registry.hpp"
 #include "optbench/harness/suite.hpp"
+#include "tests/support/run_files.hpp"
 
 namespace optbench {
 namespace {
@@ -45,27 +45,15 @@ json suite_json(int runs) {
   return s;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("optbench_distributed_test_" + name);
-  fs::remove_all(dir);
-  return dir;
+using optbench::testing::ScratchDir;
+
+ScratchDir fresh_dir(const std::string& name) {
+  return ScratchDir("optbench_distributed_test_" + name);
 }
 
 // Run files without what may differ between executions (wall time, host, rank).
 std::map<std::string, json> results_of(const fs::path& dir) {
-  std::map<std::string, json> out;
-  if (!fs::exists(dir / "runs")) return out;
-  for (const auto& entry : fs::recursive_directory_iterator(dir / "runs")) {
-    if (!entry.is_regular_file()) continue;
-    std::ifstream in(entry.path());
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    json j = json::parse(buffer.str());
-    j["result"].erase("wall_seconds");
-    j.erase("execution");
-    out[fs::relative(entry.path(), dir).string()] = j;
-  }
-  return out;
+  return testing::run_files(dir, testing::Volatile::wall_time_and_execution);
 }
 
 // Modification times, to prove files were kept, not rewritten.
@@ -135,8 +123,6 @@ TEST(Shards, ThreeShardsIntoOneDirectoryEqualTheWholeSuite) {
   const auto s = run_suite(suite, sharded, again);
   EXPECT_EQ(s.completed, 0);
   EXPECT_EQ(s.skipped, 7);
-  fs::remove_all(whole);
-  fs::remove_all(sharded);
 }
 
 TEST(GrowSuite, MoreRunsAndAnOptimizerRunOnlyTheNewJobs) {
@@ -166,8 +152,6 @@ TEST(GrowSuite, MoreRunsAndAnOptimizerRunOnlyTheNewJobs) {
   // suite.json is the grown suite now.
   std::ifstream in(dir / "suite.json");
   EXPECT_EQ(json::parse(in), suite_to_json(parse_suite(with_abc)));
-  fs::remove_all(dir);
-  fs::remove_all(straight);
 }
 
 TEST(GrowSuite, ChangesThatInvalidateFilesAreRefusedNamingTheField) {
@@ -207,7 +191,6 @@ TEST(GrowSuite, ChangesThatInvalidateFilesAreRefusedNamingTheField) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }
 
 TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
@@ -232,7 +215,6 @@ TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
   changed["optimizers"][1]["parameters"]["population"] =
       optimizer_registry().make("ga", json::object())->parameters()["population"].get<int>() + 2;
   EXPECT_THROW(run_suite(parse_suite(changed), dir, quiet()), ConfigError);
-  fs::remove_all(dir);
 }
 
 TEST(DirectoryLock, SecondWriterIsRefusedNamingTheHolder) {
@@ -267,7 +249,6 @@ TEST(DirectoryLock, SecondWriterIsRefusedNamingTheHolder) {
   ::waitpid(child, nullptr, 0);
   // The kernel dropped the dead holder's lock.
   EXPECT_EQ(run_suite(suite, dir, quiet()).completed, 4);
-  fs::remove_all(dir);
 }
 
 TEST(DirectoryLock, ShardsShareTheDirectoryButNotAShardOrAPartition) {
@@ -279,7 +260,6 @@ TEST(DirectoryLock, ShardsShareTheDirectoryButNotAShardOrAPartition) {
   EXPECT_THROW(DirectoryLock(dir, Shard{0, 3}), ConfigError);
   EXPECT_THROW(DirectoryLock(dir, Shard{0, 4}), ConfigError);
   EXPECT_THROW(DirectoryLock(dir, std::nullopt), ConfigError);
-  fs::remove_all(dir);
 }
 
 TEST(Status, CountsCompleteMissingFailedAndInvalid) {
@@ -314,7 +294,6 @@ TEST(Status, CountsCompleteMissingFailedAndInvalid) {
   const DirectoryStatus done = directory_status(dir, suite);
   EXPECT_EQ(done.complete, 12);
   EXPECT_EQ(done.stale_temporaries, 0);
-  fs::remove_all(dir);
 }
 
 TEST(SuitePlugins, AMissingLibraryIsAConfigErrorNamingTheField) {

@@ -26,7 +26,7 @@
 #include "optbench/harness/runner.hpp"
 #include "optbench/harness/suite.hpp"
 #include "optbench/optimizers/registry.hpp"
-#include "tests/support/text_file.hpp"
+#include "tests/support/run_files.hpp"
 
 namespace optbench {
 namespace {
@@ -34,13 +34,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("optbench_failed_run_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
+using optbench::testing::comparable_run_file;
 using optbench::testing::read_text;
+using optbench::testing::ScratchDir;
+
+ScratchDir fresh_dir(const std::string& name) {
+  return ScratchDir("optbench_failed_run_test_" + name);
+}
 
 // Two problems x three optimiser labels x 4 runs. "flaky" and "broken" are
 // DE in the suite file; the test factory replaces them.
@@ -107,7 +107,7 @@ RunnerOptions with_bad_optimizers(int threads) {
 
 TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
   const Suite suite = suite_with_bad_optimizers();
-  const fs::path dir = fresh_dir("suite");
+  const auto dir = fresh_dir("suite");
   const RunnerSummary s = run_suite(suite, dir, with_bad_optimizers(2));
 
   // Which runs must fail, from the seeds alone.
@@ -186,25 +186,21 @@ TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
       << report;
 
   // The good optimiser's runs are exactly those of a suite without the bad ones.
-  const fs::path clean = fresh_dir("clean");
+  const auto clean = fresh_dir("clean");
   RunnerOptions only_good = with_bad_optimizers(1);
   only_good.only = {"sphere-3/good", "rastrigin-2/good"};
   run_suite(suite, clean, only_good);
   for (const auto& p : suite.problems)
     for (int run = 0; run < suite.runs; ++run) {
-      json a = json::parse(read_text(run_file_path(dir, p.label, "good", run)));
-      json b = json::parse(read_text(run_file_path(clean, p.label, "good", run)));
-      a["result"].erase("wall_seconds");
-      b["result"].erase("wall_seconds");
-      EXPECT_EQ(a, b) << p.label << "/good/" << run;
+      EXPECT_EQ(comparable_run_file(run_file_path(dir, p.label, "good", run)),
+                comparable_run_file(run_file_path(clean, p.label, "good", run)))
+          << p.label << "/good/" << run;
     }
-  fs::remove_all(dir);
-  fs::remove_all(clean);
 }
 
 TEST(FailedRuns, ExportAndReportSkipFailedRuns) {
   const Suite suite = suite_with_bad_optimizers();
-  const fs::path dir = fresh_dir("report");
+  const auto dir = fresh_dir("report");
   const RunnerSummary s = run_suite(suite, dir, with_bad_optimizers(2));
   ASSERT_GT(s.failed, 0);
 
@@ -251,12 +247,11 @@ TEST(FailedRuns, ExportAndReportSkipFailedRuns) {
   const std::string md = read_text(outcome.markdown);
   EXPECT_NE(md.find(std::to_string(s.failed) + " failed runs were skipped"), std::string::npos)
       << md.substr(0, 800);
-  fs::remove_all(dir);
 }
 
 TEST(FailedRuns, ResumeRerunsFailedRunsAndKeepsCompletedOnes) {
   const Suite suite = suite_with_bad_optimizers();
-  const fs::path dir = fresh_dir("resume");
+  const auto dir = fresh_dir("resume");
   const RunnerSummary first = run_suite(suite, dir, with_bad_optimizers(2));
   ASSERT_GT(first.failed, 0);
 
@@ -281,7 +276,7 @@ TEST(FailedRuns, ResumeRerunsFailedRunsAndKeepsCompletedOnes) {
   EXPECT_EQ(exit_status(third), 0);
   EXPECT_TRUE(failure_report(third).empty());
 
-  const fs::path straight = fresh_dir("straight");
+  const auto straight = fresh_dir("straight");
   run_suite(suite, straight, fixed);
   std::vector<RunRecord> failed;
   const auto records = read_all_run_records(dir, nullptr, &failed);
@@ -290,14 +285,10 @@ TEST(FailedRuns, ResumeRerunsFailedRunsAndKeepsCompletedOnes) {
   for (const auto& p : suite.problems)
     for (const auto& o : {"flaky", "broken"})
       for (int run = 0; run < suite.runs; ++run) {
-        json a = json::parse(read_text(run_file_path(dir, p.label, o, run)));
-        json b = json::parse(read_text(run_file_path(straight, p.label, o, run)));
-        a["result"].erase("wall_seconds");
-        b["result"].erase("wall_seconds");
-        EXPECT_EQ(a, b) << p.label << "/" << o << "/" << run;
+        EXPECT_EQ(comparable_run_file(run_file_path(dir, p.label, o, run)),
+                  comparable_run_file(run_file_path(straight, p.label, o, run)))
+            << p.label << "/" << o << "/" << run;
       }
-  fs::remove_all(dir);
-  fs::remove_all(straight);
 }
 
 TEST(FailedRuns, RecordRoundTripAndUnknownStatus) {
@@ -370,7 +361,7 @@ TEST(SuiteTimeLimit, ReachesTheEvaluatorAndIsRecordedInEveryRunFile) {
   // population is set to 10: its default, 10 D, would be 200000 x 20000.)
   json s = limited_suite_json();
   s["max_evaluation_seconds"] = 1e-7;
-  const fs::path on = fresh_dir("limit_on"), off = fresh_dir("limit_off");
+  const auto on = fresh_dir("limit_on"), off = fresh_dir("limit_off");
   RunnerOptions o;
   o.quiet = true;
   o.threads = 1;
@@ -393,8 +384,6 @@ TEST(SuiteTimeLimit, ReachesTheEvaluatorAndIsRecordedInEveryRunFile) {
   RunnerOptions resume = o;
   resume.resume = true;
   EXPECT_THROW(run_suite(parse_suite(s), on, resume), ConfigError);
-  fs::remove_all(on);
-  fs::remove_all(off);
 }
 
 // --- stale temporaries -------------------------------------------------------
@@ -423,7 +412,7 @@ TEST(StaleTemporaries, NamePattern) {
 
 TEST(StaleTemporaries, RunRemovesThoseOfDeadProcessesOnly) {
   const Suite suite = parse_suite(limited_suite_json());
-  const fs::path dir = fresh_dir("stale");
+  const auto dir = fresh_dir("stale");
   RunnerOptions o;
   o.quiet = true;
   o.threads = 1;
@@ -456,7 +445,6 @@ TEST(StaleTemporaries, RunRemovesThoseOfDeadProcessesOnly) {
   plant(stale1);
   EXPECT_EQ(run_suite(suite, dir, o).stale_temporaries_removed, 1);
   EXPECT_FALSE(fs::exists(stale1));
-  fs::remove_all(dir);
 }
 
 // --- comma-separated vectors (`optbench evaluate --x`) ------------------------

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <string>
 
@@ -12,22 +11,16 @@
 #include "optbench/core/errors.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/suite.hpp"
+#include "tests/support/config_error.hpp"
 
 namespace optbench {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
+using optbench::testing::config_error_of;
 
 TEST(JsonIo, DeepNestingIsAnErrorNotACrash) {
   const std::string deep = std::string(60000, '[') + std::string(60000, ']');
-  const std::string message = error_of([&] { (void)parse_json_text("--params", deep); });
+  const std::string message = config_error_of([&] { (void)parse_json_text("--params", deep); });
   EXPECT_NE(message.find("--params"), std::string::npos) << message;
   EXPECT_NE(message.find("nested deeper than"), std::string::npos) << message;
   EXPECT_LT(message.size(), 600u) << "message quotes the whole input";
@@ -39,7 +32,7 @@ TEST(JsonIo, DeepNestingIsAnErrorNotACrash) {
 
 TEST(JsonIo, DuplicateKeysAreAnError) {
   const std::string message =
-      error_of([] { (void)parse_json_text("--params", R"({"F": 0.5, "F": 0.9})"); });
+      config_error_of([] { (void)parse_json_text("--params", R"({"F": 0.5, "F": 0.9})"); });
   EXPECT_NE(message.find("duplicate key 'F'"), std::string::npos) << message;
   // Same key in different objects is fine.
   EXPECT_NO_THROW((void)parse_json_text("x", R"({"a": {"F": 1}, "b": {"F": 2}})"));
@@ -47,16 +40,16 @@ TEST(JsonIo, DuplicateKeysAreAnError) {
 
 TEST(JsonIo, InvalidJsonMessageIsTruncated) {
   const std::string big = "{\"description\": \"" + std::string(100000, 'x');
-  const std::string message = error_of([&] { (void)parse_json_text("--problem-options", big); });
+  const std::string message = config_error_of([&] { (void)parse_json_text("--problem-options", big); });
   EXPECT_NE(message.find("is not valid JSON"), std::string::npos) << message;
   EXPECT_LT(message.size(), 600u);
 }
 
 TEST(JsonIo, FileSizeLimit) {
   const std::string message =
-      error_of([] { (void)read_text_file("suite file", "/dev/zero", 1 << 20); });
+      config_error_of([] { (void)read_text_file("suite file", "/dev/zero", 1 << 20); });
   EXPECT_NE(message.find("larger than the limit"), std::string::npos) << message;
-  EXPECT_NE(error_of([] { (void)read_text_file("f", "/nonexistent/x.json"); }).find("cannot open"),
+  EXPECT_NE(config_error_of([] { (void)read_text_file("f", "/nonexistent/x.json"); }).find("cannot open"),
             std::string::npos);
 }
 
@@ -67,9 +60,9 @@ TEST(JsonIo, SuiteFilesUseTheLimits) {
     std::ofstream(dir / "deep.json") << std::string(60000, '[');
     std::ofstream(dir / "dup.json") << R"({"name": "a", "name": "b"})";
   }
-  EXPECT_NE(error_of([&] { (void)load_suite_file(dir / "deep.json"); }).find("nested deeper"),
+  EXPECT_NE(config_error_of([&] { (void)load_suite_file(dir / "deep.json"); }).find("nested deeper"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { (void)load_suite_file(dir / "dup.json"); }).find("duplicate key 'name'"),
+  EXPECT_NE(config_error_of([&] { (void)load_suite_file(dir / "dup.json"); }).find("duplicate key 'name'"),
             std::string::npos);
   std::filesystem::remove_all(dir);
 }
@@ -96,7 +89,7 @@ TEST(JsonIo, UnsignedIntegersNeverWrap) {
   for (const char* bad : {"-1", "18446744073709551616", "0x3", "1.5", "", " 1", "+1"})
     EXPECT_THROW((void)parse_unsigned("--seed", bad), ConfigError) << bad;
   EXPECT_THROW((void)parse_unsigned("--budget", "0", 1, 1ull << 40), ConfigError);
-  const std::string m = error_of([] { (void)parse_unsigned("--budget", "99999999999999999999999", 1, 1ull << 40); });
+  const std::string m = config_error_of([] { (void)parse_unsigned("--budget", "99999999999999999999999", 1, 1ull << 40); });
   EXPECT_NE(m.find("--budget"), std::string::npos) << m;
 }
 }  // namespace
@@ -114,7 +107,7 @@ TEST(JsonIo, SuiteFilesAcceptSchemaAndComments) {
   EXPECT_EQ(suite.name, "t");
   // Other unknown keys are still errors, and a huge key is quoted short.
   const std::string bad = R"({"name": "t", ")" + std::string(5000, 'k') + R"(": 1})";
-  const std::string m = error_of([&] { (void)parse_suite(parse_json_text("suite", bad), "."); });
+  const std::string m = config_error_of([&] { (void)parse_suite(parse_json_text("suite", bad), "."); });
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m.substr(0, 300);
   EXPECT_LT(m.size(), 600u);
 }

@@ -28,6 +28,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -64,12 +66,7 @@ fs::path suite_file() {
 }
 constexpr int total_runs = 24;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using optbench::testing::read_text;
 
 // Runs a command line (through /bin/sh), returns its exit status; output to `log`.
 int shell(const std::string& command, const fs::path& log) {
@@ -159,15 +156,7 @@ pid_t find_rank(pid_t root, int rank) {
 
 // Run files without what may differ (wall time, host, rank).
 std::map<std::string, json> results_of(const fs::path& dir) {
-  std::map<std::string, json> out;
-  for (const auto& entry : fs::recursive_directory_iterator(dir / "runs")) {
-    if (!entry.is_regular_file()) continue;
-    json j = json::parse(read_text(entry.path()));
-    if (j.contains("result")) j["result"].erase("wall_seconds");
-    j.erase("execution");
-    out[fs::relative(entry.path(), dir).string()] = j;
-  }
-  return out;
+  return optbench::testing::run_files(dir, optbench::testing::Volatile::wall_time_and_execution);
 }
 
 const std::map<std::string, json>& reference() {

@@ -3,7 +3,6 @@
 // file and a second registration of a name are ConfigErrors naming the field.
 #include <gtest/gtest.h>
 
-#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -13,18 +12,12 @@
 #include "optbench/harness/plugin.hpp"
 #include "optbench/optimizers/registry.hpp"
 #include "optbench/problems/registry.hpp"
+#include "tests/support/config_error.hpp"
 
 namespace optbench {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
+using optbench::testing::config_error_of;
 
 TEST(Plugins, EntriesJoinTheRegistriesAndRunDeterministically) {
   const LoadedPlugin& plugin = load_plugin(OPTBENCH_TEST_GOOD_PLUGIN, "--plugin");
@@ -51,7 +44,7 @@ TEST(Plugins, EntriesJoinTheRegistriesAndRunDeterministically) {
 
 TEST(Plugins, AnotherAbiIsRefusedNamingBoth) {
   const std::string m =
-      message_of([] { (void)load_plugin(OPTBENCH_TEST_WRONG_ABI_PLUGIN, "suite.plugins[0]"); });
+      config_error_of([] { (void)load_plugin(OPTBENCH_TEST_WRONG_ABI_PLUGIN, "suite.plugins[0]"); });
   EXPECT_NE(m.find("suite.plugins[0]"), std::string::npos) << m;
   EXPECT_NE(m.find("optbench ABI " + std::to_string(kPluginAbi + 1)), std::string::npos) << m;
   EXPECT_NE(m.find("this optbench has optbench ABI " + std::to_string(kPluginAbi)),
@@ -61,13 +54,13 @@ TEST(Plugins, AnotherAbiIsRefusedNamingBoth) {
 }
 
 TEST(Plugins, NotAPluginMissingFileAndTakenNamesAreConfigErrors) {
-  std::string m = message_of([] { (void)load_plugin(OPTBENCH_TEST_NOT_A_PLUGIN, "--plugin"); });
+  std::string m = config_error_of([] { (void)load_plugin(OPTBENCH_TEST_NOT_A_PLUGIN, "--plugin"); });
   EXPECT_NE(m.find("is not an optbench plugin"), std::string::npos) << m;
-  m = message_of([] { (void)load_plugin("/nonexistent/libnothing.so", "--plugin"); });
+  m = config_error_of([] { (void)load_plugin("/nonexistent/libnothing.so", "--plugin"); });
   EXPECT_NE(m.find("--plugin: plugin '/nonexistent/libnothing.so' is not a file"),
             std::string::npos)
       << m;
-  m = message_of([] {
+  m = config_error_of([] {
     RegistryEntry<Optimizer> again = optimizer_registry().find("de");
     again.origin = "a test";
     register_optimizer(std::move(again));

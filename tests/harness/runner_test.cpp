@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +21,7 @@
 #include "optbench/harness/run_record.hpp"
 #include "optbench/harness/runner.hpp"
 #include "optbench/harness/suite.hpp"
+#include "tests/support/run_files.hpp"
 
 namespace optbench {
 namespace {
@@ -44,28 +44,13 @@ Suite small_suite(int runs = 3) {
   return parse_suite(s);
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("optbench_runner_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using optbench::testing::ScratchDir;
 
-// Every run file's content without its wall time (the only field that is
-// allowed to differ between two executions), keyed by relative path.
-std::map<std::string, json> results_of(const fs::path& dir) {
-  std::map<std::string, json> out;
-  for (const auto& entry : fs::recursive_directory_iterator(dir / "runs")) {
-    if (!entry.is_regular_file()) continue;
-    EXPECT_EQ(entry.path().extension(), ".json") << "stray file " << entry.path();
-    std::ifstream in(entry.path());
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    json j = json::parse(buffer.str());
-    j["result"].erase("wall_seconds");
-    out[fs::relative(entry.path(), dir).string()] = j;
-  }
-  return out;
-}
+ScratchDir fresh_dir(const std::string& name) { return ScratchDir("optbench_runner_test_" + name); }
+
+// Run files are compared without their wall time, the only field that may
+// differ between two executions in one process.
+using optbench::testing::run_files;
 
 RunnerOptions quiet(int threads) {
   RunnerOptions o;
@@ -81,7 +66,7 @@ TEST(Runner, BitIdenticalAcrossThreadCounts) {
   const auto s2 = run_suite(suite, two, quiet(2));
   EXPECT_EQ(s1.completed, 18);
   EXPECT_EQ(s2.completed, 18);
-  const auto a = results_of(one), b = results_of(two);
+  const auto a = run_files(one), b = run_files(two);
   ASSERT_EQ(a.size(), 18u);
   EXPECT_EQ(a, b);
   // The record carries its build, configuration, budget, seed, result and traces.
@@ -92,8 +77,6 @@ TEST(Runner, BitIdenticalAcrossThreadCounts) {
   EXPECT_TRUE(r["build"].contains("git_commit"));
   EXPECT_EQ(r["result"]["evaluations"], 600);
   EXPECT_EQ(r["convergence"]["evaluations"].back(), 600);
-  fs::remove_all(one);
-  fs::remove_all(two);
 }
 
 TEST(Runner, SingleRunReproducesItsSuiteRun) {
@@ -104,15 +87,13 @@ TEST(Runner, SingleRunReproducesItsSuiteRun) {
   only.only = {"rastrigin-3/de-best/2"};
   const auto s = run_suite(suite, single, only);
   EXPECT_EQ(s.completed, 1);
-  const auto a = results_of(all), b = results_of(single);
+  const auto a = run_files(all), b = run_files(single);
   ASSERT_EQ(b.size(), 1u);
   EXPECT_EQ(b.begin()->first, "runs/rastrigin-3/de-best/run-0002.json");
   EXPECT_EQ(a.at(b.begin()->first), b.begin()->second);
   RunnerOptions bad = quiet(1);
   bad.only = {"rastrigin-3/de-best/3"};
   EXPECT_THROW(run_suite(suite, single, bad), ConfigError);
-  fs::remove_all(all);
-  fs::remove_all(single);
 }
 
 TEST(Runner, InterruptedThenResumedEqualsStraightRun) {
@@ -130,7 +111,7 @@ TEST(Runner, InterruptedThenResumedEqualsStraightRun) {
   const auto s1 = run_suite(suite, resumed, first);
   EXPECT_TRUE(s1.interrupted);
   EXPECT_LT(s1.completed, 18);
-  EXPECT_EQ(results_of(resumed).size(), static_cast<std::size_t>(s1.completed));
+  EXPECT_EQ(run_files(resumed).size(), static_cast<std::size_t>(s1.completed));
 
   RunnerOptions second = quiet(1);
   second.resume = true;
@@ -138,9 +119,7 @@ TEST(Runner, InterruptedThenResumedEqualsStraightRun) {
   EXPECT_FALSE(s2.interrupted);
   EXPECT_EQ(s2.skipped, s1.completed);
   EXPECT_EQ(s2.completed, 18 - s1.completed);
-  EXPECT_EQ(results_of(straight), results_of(resumed));
-  fs::remove_all(straight);
-  fs::remove_all(resumed);
+  EXPECT_EQ(run_files(straight), run_files(resumed));
 }
 
 TEST(Runner, SigintStopsCleanlyAndResumes) {
@@ -160,9 +139,7 @@ TEST(Runner, SigintStopsCleanlyAndResumes) {
   second.resume = true;
   const auto s2 = run_suite(suite, resumed, second);
   EXPECT_EQ(s2.skipped + s2.completed, 24);
-  EXPECT_EQ(results_of(straight), results_of(resumed));
-  fs::remove_all(straight);
-  fs::remove_all(resumed);
+  EXPECT_EQ(run_files(straight), run_files(resumed));
 }
 
 TEST(Runner, ResumeRerunsTruncatedFiles) {
@@ -171,18 +148,10 @@ TEST(Runner, ResumeRerunsTruncatedFiles) {
   const Suite suite = small_suite(1);
   const auto dir = fresh_dir("truncated");
   run_suite(suite, dir, quiet(2));
-  const auto before = results_of(dir);
+  const auto before = run_files(dir);
   const fs::path victim = run_file_path(dir, "sphere-4", "ga", 0);
-  std::string text;
-  {
-    std::ifstream in(victim);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-  }
-  {
-    std::ofstream(victim, std::ios::trunc) << text.substr(0, text.size() / 2);
-  }
+  const std::string text = testing::read_text(victim);
+  std::ofstream(victim, std::ios::trunc) << text.substr(0, text.size() / 2);
   std::string why;
   EXPECT_FALSE(read_run_record(victim, &why).has_value());
   RunnerOptions again = quiet(2);
@@ -190,15 +159,13 @@ TEST(Runner, ResumeRerunsTruncatedFiles) {
   const auto s = run_suite(suite, dir, again);
   EXPECT_EQ(s.completed, 1);
   EXPECT_EQ(s.skipped, 5);
-  EXPECT_EQ(results_of(dir), before);
-  fs::remove_all(dir);
+  EXPECT_EQ(run_files(dir), before);
 }
 
 TEST(Runner, RefusesAnotherSuitesDirectory) {
   const auto dir = fresh_dir("other");
   run_suite(small_suite(1), dir, quiet(2));
   EXPECT_THROW(run_suite(small_suite(2), dir, quiet(2)), ConfigError);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, FailureBeforeRenameLeavesNoFile) {
@@ -215,9 +182,7 @@ TEST(AtomicFile, FailureBeforeRenameLeavesNoFile) {
   EXPECT_THROW(write_file_atomically(target, "new content",
                                      [] { throw std::runtime_error("simulated crash"); }),
                std::runtime_error);
-  std::ifstream in(target);
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(content, "old");
+  EXPECT_EQ(testing::read_text(target), "old");
   // A directory that does not exist: an error naming the path, nothing written.
   try {
     write_file_atomically(dir / "missing" / "x.json", "x");
@@ -225,7 +190,6 @@ TEST(AtomicFile, FailureBeforeRenameLeavesNoFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos);
   }
-  fs::remove_all(dir);
 }
 
 TEST(Convergence, ImprovementsAndLogSpacedCheckpoints) {
@@ -278,7 +242,6 @@ TEST(Report, StatsAndCsvFromASmallSuite) {
   EXPECT_FALSE(failed.figures);
   EXPECT_TRUE(fs::exists(failed.markdown));
   EXPECT_NE(failed.figure_error.find("matplotlib"), std::string::npos) << failed.figure_error;
-  fs::remove_all(dir);
 }
 
 }  // namespace

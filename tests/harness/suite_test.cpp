@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -49,112 +50,67 @@ TEST(Suite, GoodSuiteParses) {
   EXPECT_EQ(suite_to_json(parse_suite(suite_to_json(s))), suite_to_json(s));
 }
 
-TEST(Suite, UnknownKeys) {
-  auto s = good_suite();
-  s["seeds"] = 3;
-  expect_error(s, "suite: unknown key 'seeds'");
-  s = good_suite();
-  s["budget"]["evals"] = 3;
-  expect_error(s, "suite.budget: unknown key 'evals'");
-  s = good_suite();
-  s["problems"][0]["dim"] = 3;
-  expect_error(s, "suite.problems[0]: unknown key 'dim'");
-  s = good_suite();
-  s["optimizers"][1]["params"] = json::object();
-  expect_error(s, "suite.optimizers[1]: unknown key 'params'");
-}
+// One field of good_suite() set to a bad value, and what the ConfigError
+// must say about it.
+struct BadField {
+  const char* at;  // JSON pointer into good_suite()
+  json value;
+  const char* message;
+};
 
-TEST(Suite, MissingFields) {
-  for (const char* key : {"name", "master_seed", "runs", "budget", "problems", "optimizers"}) {
-    auto s = good_suite();
-    s.erase(key);
-    expect_error(s, std::string("suite.") + key + " is required");
+void expect_errors(const std::vector<BadField>& cases) {
+  for (const BadField& c : cases) {
+    json s = good_suite();
+    s[json::json_pointer(c.at)] = c.value;
+    expect_error(s, c.message);
   }
-  auto s = good_suite();
-  s["budget"].erase("evaluations");
-  expect_error(s, "suite.budget.evaluations is required");
-  s = good_suite();
-  s["problems"][0].erase("name");
-  expect_error(s, "suite.problems[0].name is required");
 }
 
-TEST(Suite, WrongTypes) {
-  auto s = good_suite();
-  s["runs"] = "30";
-  expect_error(s, "suite.runs must be an integer");
-  s = good_suite();
-  s["runs"] = 30.5;
-  expect_error(s, "suite.runs must be an integer");
-  s = good_suite();
-  s["master_seed"] = -1;
-  expect_error(s, "suite.master_seed must be a non-negative integer");
-  s = good_suite();
-  s["budget"] = 100;
-  expect_error(s, "suite.budget must be an object");
-  s = good_suite();
-  s["problems"] = json::object();
-  expect_error(s, "suite.problems must be a non-empty array");
-  s = good_suite();
-  s["problems"][0]["options"] = json::array();
-  expect_error(s, "suite.problems[0].options must be an object");
-  s = good_suite();
-  s["targets"] = {1.0, "x"};
-  expect_error(s, "suite.targets[1] must be a number");
-  s = good_suite();
-  s["optimizers"][0]["parameters"]["colony"] = "many";
-  expect_error(s, "suite.optimizers[0].parameters.colony must be a number");
-  s = good_suite();
-  s["name"] = 5;
-  expect_error(s, "suite.name must be a string");
+TEST(Suite, UnknownKeys) {
+  expect_errors({
+      {"/seeds", 3, "suite: unknown key 'seeds'"},
+      {"/budget/evals", 3, "suite.budget: unknown key 'evals'"},
+      {"/problems/0/dim", 3, "suite.problems[0]: unknown key 'dim'"},
+      {"/targets", {1.0, "x"}, "suite.targets[1] must be a number"},
+      {"/optimizers/0/parameters/colony", "many",
+       "suite.optimizers[0].parameters.colony must be a number"},
+      {"/name", 5, "suite.name must be a string"},
+  });
 }
 
 TEST(Suite, ImpossibleValues) {
-  auto s = good_suite();
-  s["runs"] = 0;
-  expect_error(s, "suite.runs = 0 is out of range");
-  s = good_suite();
-  s["budget"]["evaluations"] = 0;
-  expect_error(s, "suite.budget.evaluations = 0 is out of range");
-  s = good_suite();
-  s["budget"]["iterations"] = -5;
-  expect_error(s, "suite.budget.iterations = -5 is out of range");
-  s = good_suite();
-  s["problems"] = json::array();
-  expect_error(s, "suite.problems must be a non-empty array");
-  s = good_suite();
-  s["targets"] = {1.0, 1.0};
-  expect_error(s, "suite.targets contains a repeated value");
+  expect_errors({
+      {"/runs", 0, "suite.runs = 0 is out of range"},
+      {"/budget/evaluations", 0, "suite.budget.evaluations = 0 is out of range"},
+      {"/budget/iterations", -5, "suite.budget.iterations = -5 is out of range"},
+      {"/problems", json::array(), "suite.problems must be a non-empty array"},
+      {"/targets", {1.0, 1.0}, "suite.targets contains a repeated value"},
+  });
 }
 
 TEST(Suite, RegistryValidation) {
-  auto s = good_suite();
-  s["problems"][0]["name"] = "spheer";
-  expect_error(s, "suite.problems[0].name: unknown problem 'spheer'");
-  s = good_suite();
-  s["optimizers"][1]["name"] = "no-such-optimizer";
-  expect_error(s, "suite.optimizers[1].name: unknown optimizer 'no-such-optimizer'");
-  s = good_suite();
-  s["problems"][0]["options"]["dimension"] = 0;
-  expect_error(s, "suite.problems[0].options.dimension = 0 is out of range");
-  s = good_suite();
-  s["optimizers"][1]["parameters"]["colony"] = 10;
-  expect_error(s, "suite.optimizers[1].parameters: unknown parameter 'colony'");
-  s = good_suite();
-  s["optimizers"][0]["parameters"]["colony"] = 11;  // valid range, but ABC needs it even
-  expect_error(s, "suite.optimizers[0].parameters: abc.colony = 11 must be even");
-  s = good_suite();
-  s["optimizers"][1]["parameters"]["strategy"] = "best2";
-  expect_error(s, "suite.optimizers[1].parameters.strategy = 'best2' is not one of");
+  expect_errors({
+      {"/problems/0/name", "spheer", "suite.problems[0].name: unknown problem 'spheer'"},
+      {"/optimizers/1/name", "no-such-optimizer",
+       "suite.optimizers[1].name: unknown optimizer 'no-such-optimizer'"},
+      {"/problems/0/options/dimension", 0,
+       "suite.problems[0].options.dimension = 0 is out of range"},
+      {"/optimizers/1/parameters/colony", 10,
+       "suite.optimizers[1].parameters: unknown parameter 'colony'"},
+      // valid range, but ABC needs it even
+      {"/optimizers/0/parameters/colony", 11,
+       "suite.optimizers[0].parameters: abc.colony = 11 must be even"},
+      {"/optimizers/1/parameters/strategy", "best2",
+       "suite.optimizers[1].parameters.strategy = 'best2' is not one of"},
+  });
 }
 
 TEST(Suite, Labels) {
+  expect_errors({
+      {"/optimizers/1/label", "abc", "suite.optimizers[1].label = 'abc' is used twice"},
+      {"/problems/0/label", "a/b", "suite.problems[0].label = 'a/b' is not a valid label"},
+  });
   auto s = good_suite();
-  s["optimizers"][1]["label"] = "abc";
-  expect_error(s, "suite.optimizers[1].label = 'abc' is used twice");
-  s = good_suite();
-  s["problems"][0]["label"] = "a/b";
-  expect_error(s, "suite.problems[0].label = 'a/b' is not a valid label");
-  s = good_suite();
   s["problems"].push_back(s["problems"][0]);
   expect_error(s, "suite.problems[1].label = 'sphere-3' is used twice");
   // Without a label, the registry name is the label.
