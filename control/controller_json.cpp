@@ -19,6 +19,17 @@ json named_matrix(const Matrix& m, const std::vector<std::string>& rows,
   return {{"rows", rows}, {"columns", columns}, {"values", std::move(values)}};
 }
 
+Matrix named_matrix_values(const json& named) {
+  const json& v = named.at("values");
+  const auto rows = static_cast<Eigen::Index>(v.size());
+  const auto cols = rows ? static_cast<Eigen::Index>(v[0].size()) : Eigen::Index{0};
+  Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    for (Eigen::Index j = 0; j < cols; ++j)
+      m(i, j) = v[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+  return m;
+}
+
 json step_info_json(const StepInfo& s, const std::string& experiment, const std::string& output) {
   json out{{"experiment", experiment}, {"output", output}};
   for (const auto& [name, value] : step_info_fields(s)) out[name] = finite_or_null(value);

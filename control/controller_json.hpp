@@ -20,6 +20,8 @@ nlohmann::json finite_or_null(double x);
 // {"rows": [...], "columns": [...], "values": [[...], ...]}
 nlohmann::json named_matrix(const Matrix& m, const std::vector<std::string>& rows,
                             const std::vector<std::string>& columns);
+// The matrix of a named_matrix block, from its "values" (0 x 0 when empty).
+Matrix named_matrix_values(const nlohmann::json& named);
 
 // {"experiment", "output", RiseTime, SettlingTime, ..., SteadyStateValue}
 nlohmann::json step_info_json(const StepInfo& s, const std::string& experiment,

@@ -7,6 +7,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "optbench/control/detail/crossings.hpp"
+
 namespace optbench::control {
 
 namespace {
@@ -111,35 +113,11 @@ std::vector<double> log_grid(const MarginGrid& grid) {
 template <class Sens>
 LoopMargins margins_of(const std::vector<double>& grid, const std::vector<cd>& s, Sens&& sens) {
   LoopMargins m;
-  m.gain_upper = inf;
-  m.gain_lower = 0.0;
-  m.phase_margin_deg = inf;
   const auto loop = [&](double x) { return 1.0 / sens(x) - 1.0; };
   std::vector<cd> l(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) l[k] = 1.0 / s[k] - 1.0;
-  for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
-    const cd l0 = l[k], l1 = l[k + 1];
-    if ((std::abs(l0) < 1.0) != (std::abs(l1) < 1.0)) {
-      const double x = illinois([&](double y) { return std::abs(loop(y)) - 1.0; }, grid[k], grid[k + 1]);
-      const double pm = 180.0 - std::abs(std::arg(loop(x))) * 180.0 / M_PI;
-      if (pm < m.phase_margin_deg) {
-        m.phase_margin_deg = pm;
-        m.gain_crossover = std::pow(10.0, x);
-      }
-    }
-    if ((l0.imag() < 0.0) != (l1.imag() < 0.0) && (l0.real() < 0.0 || l1.real() < 0.0)) {
-      const double x = illinois([&](double y) { return loop(y).imag(); }, grid[k], grid[k + 1]);
-      const cd lx = loop(x);
-      if (!(lx.real() < 0.0)) continue;  // crossed the positive real axis
-      const double factor = 1.0 / std::abs(lx);
-      if (factor > 1.0 && factor < m.gain_upper) {
-        m.gain_upper = factor;
-        m.phase_crossover = std::pow(10.0, x);
-      } else if (factor < 1.0 && factor > m.gain_lower) {
-        m.gain_lower = factor;
-      }
-    }
-  }
+  detail::classical_margins(
+      grid, l, loop, [](auto&& g, double lo, double hi) { return illinois(g, lo, hi); }, m);
   // Disk margin: the peak of |S - 1/2| over the grid (refined) and w -> inf.
   std::vector<double> d(s.size());
   double grid_max = 0.0;

@@ -17,6 +17,7 @@ namespace optbench {
 
 namespace {
 
+using control::named_matrix_values;
 using nlohmann::json;
 
 // The closed-loop state-space matrices: in stats.json, not in the report's tables.
@@ -25,17 +26,6 @@ const std::set<std::string> closed_loop_matrices{"A_cl", "B_cl", "C_cl", "D_cl",
 bool is_named_matrix(const json& m) {
   return m.is_object() && m.contains("rows") && m.contains("columns") && m.contains("values") &&
          m["values"].is_array() && m["rows"].is_array() && m["columns"].is_array();
-}
-
-Eigen::MatrixXd to_matrix(const json& named) {
-  const json& v = named.at("values");
-  const auto rows = static_cast<Eigen::Index>(v.size());
-  const auto cols = rows ? static_cast<Eigen::Index>(v[0].size()) : Eigen::Index{0};
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j)
-      m(i, j) = v[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
-  return m;
 }
 
 std::string name_at(const json& names, Eigen::Index i) {
@@ -192,7 +182,7 @@ const json* controller_block(const json& description) {
 
 int step_samples(const json& controller) {
   constexpr int fewest = 100, most = 10000;
-  const Eigen::MatrixXd phi = to_matrix(controller["matrices"]["Phi"]);
+  const Eigen::MatrixXd phi = named_matrix_values(controller["matrices"]["Phi"]);
   if (phi.rows() == 0 || phi.rows() != phi.cols()) return fewest;
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(phi, false);
   if (solver.info() != Eigen::Success) return most;
@@ -206,8 +196,9 @@ int step_samples(const json& controller) {
 
 std::vector<StepResponse> step_responses(const json& controller, int samples) {
   const json& m = controller["matrices"];
-  const Eigen::MatrixXd phi = to_matrix(m["Phi"]), gamma = to_matrix(m["Gamma"]),
-                        c = to_matrix(m["C_cl"]);
+  const Eigen::MatrixXd phi = named_matrix_values(m["Phi"]);
+  const Eigen::MatrixXd gamma = named_matrix_values(m["Gamma"]);
+  const Eigen::MatrixXd c = named_matrix_values(m["C_cl"]);
   const double dt = controller["dt"].get<double>();
   std::vector<StepResponse> out;
   const Eigen::Index n = phi.rows();

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/controller_json.hpp"
+#include "optbench/control/detail/crossings.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/problems/helicopter/noise_objective.hpp"
 
@@ -50,30 +50,11 @@ Names concat(Names a, const Names& b) {
   return a;
 }
 
-
-
 std::complex<double> loop_value(const Matrix& a, const Matrix& b, const Matrix& c, double omega) {
   Eigen::MatrixXcd m = -a.cast<std::complex<double>>();
   m.diagonal().array() += std::complex<double>(0.0, omega);
   const Eigen::VectorXcd x = m.partialPivLu().solve(b.cast<std::complex<double>>().col(0));
   return (c.cast<std::complex<double>>().row(0) * x)(0);
-}
-
-// Bisection on log10(omega) for a sign change of g between lo and hi.
-template <class G>
-double bisect(G&& g, double lo, double hi) {
-  double glo = g(lo);
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const double gm = g(mid);
-    if ((gm < 0.0) == (glo < 0.0)) {
-      lo = mid;
-      glo = gm;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
 }
 
 std::string number(double x) {
@@ -87,10 +68,6 @@ std::string number(double x) {
 
 ScalarMargins scalar_margins(const Matrix& a, const Matrix& b, const Matrix& c, double lo,
                              double hi, int points) {
-  ScalarMargins m;
-  m.gain_upper = std::numeric_limits<double>::infinity();
-  m.gain_lower = 0.0;
-  m.phase_margin_deg = std::numeric_limits<double>::infinity();
   const auto at = [&](double log_omega) { return loop_value(a, b, c, std::pow(10.0, log_omega)); };
   std::vector<double> grid(static_cast<std::size_t>(points));
   std::vector<std::complex<double>> value(grid.size());
@@ -98,30 +75,13 @@ ScalarMargins scalar_margins(const Matrix& a, const Matrix& b, const Matrix& c, 
     grid[k] = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(points - 1);
     value[k] = at(grid[k]);
   }
-  for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
-    const auto& l0 = value[k];
-    const auto& l1 = value[k + 1];
-    if ((std::abs(l0) - 1.0 < 0.0) != (std::abs(l1) - 1.0 < 0.0)) {
-      const double w = bisect([&](double x) { return std::abs(at(x)) - 1.0; }, grid[k], grid[k + 1]);
-      const double pm = 180.0 - std::abs(std::arg(at(w))) * 180.0 / M_PI;
-      if (pm < m.phase_margin_deg) {
-        m.phase_margin_deg = pm;
-        m.gain_crossover = std::pow(10.0, w);
-      }
-    }
-    if ((l0.imag() < 0.0) != (l1.imag() < 0.0) && (l0.real() < 0.0 || l1.real() < 0.0)) {
-      const double w = bisect([&](double x) { return at(x).imag(); }, grid[k], grid[k + 1]);
-      const auto l = at(w);
-      if (!(l.real() < 0.0)) continue;  // crossed the positive real axis
-      const double factor = 1.0 / std::abs(l);
-      if (factor > 1.0 && factor < m.gain_upper) {
-        m.gain_upper = factor;
-        m.phase_crossover = std::pow(10.0, w);
-      } else if (factor < 1.0 && factor > m.gain_lower) {
-        m.gain_lower = factor;
-      }
-    }
-  }
+  // Crossings refined by bisection on log10(omega).
+  const auto bisect = [](auto&& g, double x0, double x1) {
+    return control::detail::bisect_sign_change(
+        g, x0, x1, [](double u, double v) { return 0.5 * (u + v); });
+  };
+  ScalarMargins m;
+  control::detail::classical_margins(grid, value, at, bisect, m);
   return m;
 }
 
@@ -198,11 +158,27 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
           {"margins", margins}};
 }
 
+namespace {
+
+// The first two lines of both scripts: the format and the structure, as
+// comments starting with `comment`.
+void write_script_header(std::ostream& out, const json& controller, const char* comment) {
+  out << comment << " Controller exported by optbench (" << controller.value("format", "") << ")\n"
+      << comment << " " << controller.value("structure", "") << "\n";
+}
+
+// The numbers of a JSON array, full precision, `separator` between them.
+void write_numbers(std::ostream& out, const json& numbers, const char* separator) {
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    out << (i ? separator : "") << number(numbers[i].get<double>());
+}
+
+}  // namespace
+
 std::string controller_to_matlab(const json& controller) {
   std::ostringstream out;
-  out << "% Controller exported by optbench (" << controller.value("format", "") << ")\n"
-      << "% " << controller.value("structure", "") << "\n"
-      << "ctrl = struct();\n";
+  write_script_header(out, controller, "%");
+  out << "ctrl = struct();\n";
   for (const auto& [name, m] : controller.at("matrices").items()) {
     out << "% " << name << ": rows";
     for (const auto& r : m.at("rows")) out << " " << r.get<std::string>();
@@ -211,8 +187,7 @@ std::string controller_to_matlab(const json& controller) {
     out << "\nctrl." << name << " = [";
     const auto& values = m.at("values");
     for (std::size_t i = 0; i < values.size(); ++i) {
-      for (std::size_t j = 0; j < values[i].size(); ++j)
-        out << (j ? " " : "") << number(values[i][j].get<double>());
+      write_numbers(out, values[i], " ");
       out << (i + 1 < values.size() ? ";\n  " : "");
     }
     out << "];\n";
@@ -226,9 +201,9 @@ std::string controller_to_matlab(const json& controller) {
   }
   const auto& w = controller.at("weights");
   out << "ctrl.weights.z = [";
-  for (std::size_t i = 0; i < w.at("z").size(); ++i) out << (i ? " " : "") << number(w.at("z")[i].get<double>());
+  write_numbers(out, w.at("z"), " ");
   out << "];\nctrl.weights.n = [";
-  for (std::size_t i = 0; i < w.at("n").size(); ++i) out << (i ? " " : "") << number(w.at("n")[i].get<double>());
+  write_numbers(out, w.at("n"), " ");
   out << "];\nctrl.f = " << number(w.at("f").get<double>()) << ";\n"
       << "ctrl.dt = " << number(controller.at("dt").get<double>()) << ";\n"
       << "if exist('ss', 'file') || exist('ss', 'builtin')\n"
@@ -240,16 +215,14 @@ std::string controller_to_matlab(const json& controller) {
 
 std::string controller_to_python(const json& controller) {
   std::ostringstream out;
-  out << "# Controller exported by optbench (" << controller.value("format", "") << ")\n"
-      << "# " << controller.value("structure", "") << "\n"
-      << "import numpy as np\n\nctrl = {}\nnames = {}\n";
+  write_script_header(out, controller, "#");
+  out << "import numpy as np\n\nctrl = {}\nnames = {}\n";
   for (const auto& [name, m] : controller.at("matrices").items()) {
     out << "ctrl[\"" << name << "\"] = np.array([";
     const auto& values = m.at("values");
     for (std::size_t i = 0; i < values.size(); ++i) {
       out << (i ? ",\n    [" : "[");
-      for (std::size_t j = 0; j < values[i].size(); ++j)
-        out << (j ? ", " : "") << number(values[i][j].get<double>());
+      write_numbers(out, values[i], ", ");
       out << "]";
     }
     out << "])\n";

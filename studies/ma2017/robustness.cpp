@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <tbb/parallel_for.h>
 
+#include "optbench/control/detail/crossings.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/core/rng.hpp"
 
@@ -25,21 +26,12 @@ std::complex<double> scalar_response(const StateSpace& s, double omega) {
   return control::frequency_response(s, omega)(0, 0);
 }
 
-// Bisection on log omega for a root of f between a and b (f(a), f(b) of opposite sign).
+// Bisection on log omega (at the geometric midpoint) for a root of f between
+// a and b (f(a), f(b) of opposite sign).
 template <class F>
 double refine_root(F&& f, double a, double b) {
-  double fa = f(a);
-  for (int i = 0; i < 60; ++i) {
-    const double m = std::sqrt(a * b);
-    const double fm = f(m);
-    if ((fm < 0) == (fa < 0)) {
-      a = m;
-      fa = fm;
-    } else {
-      b = m;
-    }
-  }
-  return std::sqrt(a * b);
+  return control::detail::bisect_sign_change(
+      f, a, b, [](double u, double v) { return std::sqrt(u * v); });
 }
 
 double to_db(double factor) { return 20.0 * std::log10(factor); }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "optbench/control/margins.hpp"
+#include "tests/support/third_order_lag.hpp"
 
 namespace optbench::control {
 namespace {
@@ -88,19 +89,12 @@ TEST(Margins, DiskMarginOfAnUnstablePlantInClosedForm) {
 }
 
 TEST(Margins, ClassicalMarginsOfAThirdOrderLag) {
-  // l(s) = 2 / (s + 1)^3: phase crossover at sqrt(3) rad/s with |l| = 1/4
-  // (GM 4), gain crossover where (1 + w^2)^(3/2) = 2, PM = 180 - 3 atan(w).
-  // Its disk margin against a brute-force 200001-point sweep of |S - 1/2|.
-  Matrix a(3, 3), b(3, 1), c(1, 3);
-  a << -1, 1, 0, 0, -1, 1, 0, 0, -1;
-  b << 0, 0, 2;
-  c << 1, 0, 0;
-  const LoopMargins m = siso_margins(a, b, c);
-  EXPECT_NEAR(m.gain_upper, 4.0, 1e-9);
-  EXPECT_NEAR(m.phase_crossover, std::sqrt(3.0), 1e-9);
-  const double wc = std::sqrt(std::pow(2.0, 2.0 / 3.0) - 1.0);
-  EXPECT_NEAR(m.gain_crossover, wc, 1e-9);
-  EXPECT_NEAR(m.phase_margin_deg, 180.0 - 3.0 * std::atan(wc) * rad_to_deg, 1e-7);
+  // l(s) = 2 / (s + 1)^3: classical margins in closed form
+  // (tests/support/third_order_lag.hpp); its disk margin against a
+  // brute-force 200001-point sweep of |S - 1/2|.
+  const testing::ThirdOrderLag lag;
+  const LoopMargins m = siso_margins(lag.a, lag.b, lag.c);
+  testing::expect_third_order_lag_margins(m);
   double peak = 0.5;
   for (int k = 0; k <= 200000; ++k) {
     const double w = std::pow(10.0, -3.0 + 5.0 * k / 200000.0);

@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "optbench/control/controller_json.hpp"
 #include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/helicopter/problem.hpp"
+#include "tests/support/third_order_lag.hpp"
 
 namespace {
 
@@ -19,14 +21,7 @@ using namespace optbench;
 using namespace optbench::heli;
 using nlohmann::json;
 
-control::Matrix matrix_of(const json& m) {
-  const auto& v = m.at("values");
-  control::Matrix out(static_cast<Eigen::Index>(v.size()), static_cast<Eigen::Index>(v[0].size()));
-  for (Eigen::Index i = 0; i < out.rows(); ++i)
-    for (Eigen::Index j = 0; j < out.cols(); ++j)
-      out(i, j) = v[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
-  return out;
-}
+using control::named_matrix_values;
 
 // F of spec section 5 from a discrete loop: outputs rows 0..2 positions, 3..6 inputs.
 double fitness_from(const control::Matrix& phi, const control::Matrix& gamma,
@@ -61,13 +56,13 @@ TEST(ControllerExport, MatricesReproduceTheEvaluatedF) {
   const double f = evaluate_fitness(mettler_r50(), w, options).f;
   EXPECT_EQ(c.at("weights").at("f").get<double>(), f);
   const auto& m = c.at("matrices");
-  const auto zoh = control::c2d_zoh(matrix_of(m.at("A_cl")), matrix_of(m.at("B_cl")), 0.01);
-  const control::Matrix cc = matrix_of(m.at("C_cl"));
+  const auto zoh = control::c2d_zoh(named_matrix_values(m.at("A_cl")), named_matrix_values(m.at("B_cl")), 0.01);
+  const control::Matrix cc = named_matrix_values(m.at("C_cl"));
   EXPECT_NEAR(fitness_from(zoh.Phi, zoh.Gamma, cc, 0.01, 1.0, 0.5), f, 1e-9 * f);
-  EXPECT_NEAR(fitness_from(matrix_of(m.at("Phi")), matrix_of(m.at("Gamma")), cc, 0.01, 1.0, 0.5),
+  EXPECT_NEAR(fitness_from(named_matrix_values(m.at("Phi")), named_matrix_values(m.at("Gamma")), cc, 0.01, 1.0, 0.5),
               f, 1e-9 * f);
   // The closed loop is the one the gains make: its eigenvalues are stable.
-  EXPECT_LT(control::max_real_eigenvalue(matrix_of(m.at("A_cl"))), -1e-6);
+  EXPECT_LT(control::max_real_eigenvalue(named_matrix_values(m.at("A_cl"))), -1e-6);
 }
 
 TEST(ControllerExport, NamedGainsAndShapes) {
@@ -81,9 +76,9 @@ TEST(ControllerExport, NamedGainsAndShapes) {
   EXPECT_EQ(m.at("F").at("columns").size(), 9u);
   EXPECT_EQ(m.at("G_a").at("rows"), json({"a_x", "a_y", "a_z"}));
   EXPECT_EQ(m.at("A_cl").at("rows").size(), 20u);
-  EXPECT_EQ(matrix_of(m.at("K")), d.K);
-  EXPECT_EQ(matrix_of(m.at("F")), d.F_gain);
-  EXPECT_EQ(matrix_of(m.at("G_a")), d.G_a);
+  EXPECT_EQ(named_matrix_values(m.at("K")), d.K);
+  EXPECT_EQ(named_matrix_values(m.at("F")), d.F_gain);
+  EXPECT_EQ(named_matrix_values(m.at("G_a")), d.G_a);
   ASSERT_EQ(c.at("step_info").size(), 3u);
   for (const auto& s : c.at("step_info")) {
     EXPECT_NEAR(s.at("SteadyStateValue").get<double>(), 1.0, 1e-9);
@@ -98,19 +93,9 @@ TEST(ControllerExport, NamedGainsAndShapes) {
 }
 
 TEST(ControllerExport, ScalarMarginsOfAKnownLoop) {
-  // l(s) = 2 / (s + 1)^3: phase crossover at sqrt(3) rad/s with |l| = 1/4 (GM 4),
-  // gain crossover where (1 + w^2)^{3/2} = 2, PM = 180 - 3 atan(w) degrees.
-  control::Matrix a(3, 3), b(3, 1), c(1, 3);
-  a << -1, 1, 0, 0, -1, 1, 0, 0, -1;
-  b << 0, 0, 2;
-  c << 1, 0, 0;
-  const ScalarMargins m = scalar_margins(a, b, c);
-  EXPECT_NEAR(m.gain_upper, 4.0, 1e-9);
-  EXPECT_NEAR(m.phase_crossover, std::sqrt(3.0), 1e-9);
-  const double wc = std::sqrt(std::pow(2.0, 2.0 / 3.0) - 1.0);
-  EXPECT_NEAR(m.gain_crossover, wc, 1e-9);
-  EXPECT_NEAR(m.phase_margin_deg, 180.0 - 3.0 * std::atan(wc) * 180.0 / M_PI, 1e-7);
-  EXPECT_EQ(m.gain_lower, 0.0);
+  // l(s) = 2 / (s + 1)^3, margins in closed form (tests/support/third_order_lag.hpp).
+  const optbench::testing::ThirdOrderLag lag;
+  optbench::testing::expect_third_order_lag_margins(scalar_margins(lag.a, lag.b, lag.c));
 }
 
 // A python3 that has numpy (the one on PATH, else the system's), or "".
@@ -126,7 +111,7 @@ TEST(ControllerExport, PythonSnippetRebuildsTheMatrices) {
   if (python.empty()) GTEST_SKIP() << "no python3 with numpy";
   const Weights w = Weights::from_exponents(tuned_z());
   const json c = controller_export(mettler_r50(), w);
-  const std::string dir = testing::TempDir();
+  const std::string dir = ::testing::TempDir();
   {
     std::ofstream py(dir + "optbench_exported_controller.py");
     py << controller_to_python(c);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "optbench/control/controller_json.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/problems/lqi/lqi_problem.hpp"
 #include "optbench/problems/registry.hpp"
@@ -374,17 +375,10 @@ TEST(LqiExport, ControllerBlockReproducesF) {
   const LqiProblem problem(plant);
   const Eigen::VectorXd z = 0.4 * problem.bounds().lower + 0.6 * problem.bounds().upper;
   const json c = problem.describe(z).at("controller");
-  const auto matrix_of = [](const json& m) {
-    const auto& v = m.at("values");
-    Eigen::MatrixXd out(static_cast<Eigen::Index>(v.size()), static_cast<Eigen::Index>(v[0].size()));
-    for (Eigen::Index i = 0; i < out.rows(); ++i)
-      for (Eigen::Index j = 0; j < out.cols(); ++j)
-        out(i, j) = v[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
-    return out;
-  };
   const auto& m = c.at("matrices");
-  const Eigen::MatrixXd phi = matrix_of(m.at("Phi")), gamma = matrix_of(m.at("Gamma"));
-  const Eigen::MatrixXd cc = matrix_of(m.at("C_cl"));
+  const Eigen::MatrixXd phi = control::named_matrix_values(m.at("Phi"));
+  const Eigen::MatrixXd gamma = control::named_matrix_values(m.at("Gamma"));
+  const Eigen::MatrixXd cc = control::named_matrix_values(m.at("C_cl"));
   EXPECT_EQ(m.at("K").at("columns").size(), 16u);
   EXPECT_EQ(m.at("K").at("rows"), json({"dT", "tau_x", "tau_y", "tau_z"}));
   const int p = plant.p();
