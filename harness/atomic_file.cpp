@@ -95,26 +95,45 @@ bool is_temporary_name(const std::string& file_name, long* pid) {
   return true;
 }
 
-std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+namespace {
+
+// Removes the temporaries under `dir` (recursively, unreadable folders
+// skipped) for which `doomed(path, pid)` holds; how many were removed.
+std::size_t remove_temporaries_where(
+    const std::filesystem::path& dir,
+    const std::function<bool(const std::filesystem::path&, long pid)>& doomed) {
   std::error_code error;
   if (!std::filesystem::is_directory(dir, error)) return 0;
-  std::vector<std::filesystem::path> stale;
+  std::vector<std::filesystem::path> found;
   for (auto it = std::filesystem::recursive_directory_iterator(
            dir, std::filesystem::directory_options::skip_permission_denied, error);
        !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
     if (!it->is_regular_file(error)) continue;
     long pid = 0;
     if (!is_temporary_name(it->path().filename().string(), &pid)) continue;
-    // kill(pid, 0) fails with ESRCH only when no such process exists.
-    if (pid == static_cast<long>(::getpid())) continue;
-    if (pid > 0 && pid <= 0x7fffffffL && ::kill(static_cast<pid_t>(pid), 0) != 0 &&
-        errno == ESRCH)
-      stale.push_back(it->path());
+    if (doomed(it->path(), pid)) found.push_back(it->path());
   }
   std::size_t removed = 0;
-  for (const auto& path : stale)
+  for (const auto& path : found)
     if (std::filesystem::remove(path, error)) ++removed;
   return removed;
+}
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+  return remove_temporaries_where(dir, [](const std::filesystem::path&, long pid) {
+    // kill(pid, 0) fails with ESRCH only when no such process exists.
+    if (pid == static_cast<long>(::getpid())) return false;
+    return pid > 0 && pid <= 0x7fffffffL && ::kill(static_cast<pid_t>(pid), 0) != 0 &&
+           errno == ESRCH;
+  });
+}
+
+std::string file_name_of(std::string label) {
+  for (char& c : label)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-')) c = '_';
+  return label;
 }
 
 std::filesystem::path temporary_target(const std::filesystem::path& file) {
@@ -127,20 +146,8 @@ std::filesystem::path temporary_target(const std::filesystem::path& file) {
 
 std::size_t remove_temporaries(const std::filesystem::path& dir,
                                const std::function<bool(const std::filesystem::path&)>& owned) {
-  std::error_code error;
-  if (!std::filesystem::is_directory(dir, error)) return 0;
-  std::vector<std::filesystem::path> found;
-  for (auto it = std::filesystem::recursive_directory_iterator(
-           dir, std::filesystem::directory_options::skip_permission_denied, error);
-       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
-    if (!it->is_regular_file(error)) continue;
-    if (!is_temporary_name(it->path().filename().string())) continue;
-    if (owned(temporary_target(it->path()))) found.push_back(it->path());
-  }
-  std::size_t removed = 0;
-  for (const auto& path : found)
-    if (std::filesystem::remove(path, error)) ++removed;
-  return removed;
+  return remove_temporaries_where(
+      dir, [&](const std::filesystem::path& path, long) { return owned(temporary_target(path)); });
 }
 
 void check_writable(const std::string& field, const std::filesystem::path& path) {

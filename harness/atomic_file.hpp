@@ -42,6 +42,11 @@ std::size_t remove_temporaries(const std::filesystem::path& dir,
 // temporary sibling). ConfigError naming `field` and the path.
 void check_writable(const std::string& field, const std::filesystem::path& path);
 
+// `label` usable as a file or folder name on any system: every character
+// other than a letter, a digit or '-' replaced by '_' (the exporters' folder
+// and file names).
+std::string file_name_of(std::string label);
+
 // The target a temporary file writes (`file` without ".<pid>.<n>.partial").
 std::filesystem::path temporary_target(const std::filesystem::path& file);
 

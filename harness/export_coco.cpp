@@ -1,6 +1,5 @@
 #include "optbench/harness/export_coco.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -37,12 +36,6 @@ std::string header(double f_opt) {
          printf_text("%13.12e", f_opt) +
          ") + sum g_i+ | measured fitness | best measured fitness or single-digit g-values | x1 | "
          "x2...\n";
-}
-
-std::string safe(std::string s) {
-  for (char& c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-')) c = '_';
-  return s;
 }
 
 }  // namespace
@@ -117,7 +110,7 @@ std::size_t export_coco(const LoadedResults& r, const fs::path& out) {
   }
   const std::string version = build_info().value("version", std::string("unknown"));
   for (const auto& [opt, by_function] : data) {
-    const fs::path folder = out / safe(opt);
+    const fs::path folder = out / file_name_of(opt);
     for (const auto& [id, by_dim] : by_function) {
       const std::string fid = std::to_string(id);
       fs::create_directories(folder / ("data_f" + fid));

@@ -1,6 +1,5 @@
 #include "optbench/harness/export_ioh.hpp"
 
-#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -28,12 +27,6 @@ const char* bbob_name(std::int64_t f) {
                                 "Schaffers10", "Schaffers1000", "GriewankRosenBrock", "Schwefel",
                                 "Gallagher101", "Gallagher21", "Katsuura", "LunacekBiRastrigin"};
   return f >= 1 && f <= 24 ? names[f - 1] : nullptr;
-}
-
-std::string safe(std::string s) {
-  for (char& c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-')) c = '_';
-  return s;
 }
 
 }  // namespace
@@ -66,7 +59,7 @@ std::size_t export_ioh(const LoadedResults& r, const fs::path& out) {
       if (it == other_ids.end())
         it = other_ids.emplace(group, static_cast<std::int64_t>(other_ids.size()) + 1).first;
       k.id = it->second;
-      k.name = safe(p.at("name").get<std::string>() + (o.empty() ? "" : "_" + o.dump()));
+      k.name = file_name_of(p.at("name").get<std::string>() + (o.empty() ? "" : "_" + o.dump()));
     }
     keys[p.at("label")] = k;
   }
@@ -111,7 +104,7 @@ std::size_t export_ioh(const LoadedResults& r, const fs::path& out) {
         info = rec.optimizer_name + " " + rec.optimizer_effective.dump();
         break;
       }
-    const fs::path folder = out / safe(opt);
+    const fs::path folder = out / file_name_of(opt);
     for (const auto& [file, by_dim] : by_file) {
       const auto& [id, name] = file_ids.at(file);
       const std::string data_dir = "data_f" + std::to_string(id) + "_" + name;

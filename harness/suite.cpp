@@ -60,6 +60,20 @@ const json& require_object(const json& v, const std::string& path) {
   return v;
 }
 
+// Calls entry(object, path) for each entry of document[key], which must be a
+// non-empty array of objects; `path` is "<root>.<key>[i]".
+template <class Entry>
+void for_each_entry(const json& document, const std::string& root, const char* key, Entry&& entry) {
+  const std::string list_path = root + "." + key;
+  const json& list = require(document, root, key);
+  if (!list.is_array() || list.empty())
+    throw ConfigError(list_path + " must be a non-empty array, got " + shown(list));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = list_path + "[" + std::to_string(i) + "]";
+    entry(require_object(list[i], path), path);
+  }
+}
+
 std::string require_string(const json& v, const std::string& path) {
   if (!v.is_string())
     throw ConfigError(path + " must be a string, got " + type_name(v) + " " + shown(v));
@@ -298,14 +312,8 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
     default_precisions =
         parse_precisions(document.at("target_precisions"), root + ".target_precisions");
 
-  const std::string problems_path = root + ".problems";
-  const json& problems = require(document, root, "problems");
-  if (!problems.is_array() || problems.empty())
-    throw ConfigError(problems_path + " must be a non-empty array, got " + shown(problems));
   std::set<std::string> problem_labels;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    const std::string path = problems_path + "[" + std::to_string(i) + "]";
-    const json& p = require_object(problems[i], path);
+  for_each_entry(document, root, "problems", [&](const json& p, const std::string& path) {
     check_keys(p, path,
                {"label", "name", "options", "grid", "targets", "target_precisions", "evaluations"});
     std::int64_t evaluations = 0;  // this entry's own budget, if given
@@ -360,16 +368,10 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
       }
       suite.problems.push_back(std::move(sp));
     }
-  }
+  });
 
-  const std::string optimizers_path = root + ".optimizers";
-  const json& optimizers = require(document, root, "optimizers");
-  if (!optimizers.is_array() || optimizers.empty())
-    throw ConfigError(optimizers_path + " must be a non-empty array, got " + shown(optimizers));
   std::set<std::string> optimizer_labels;
-  for (std::size_t i = 0; i < optimizers.size(); ++i) {
-    const std::string path = optimizers_path + "[" + std::to_string(i) + "]";
-    const json& o = require_object(optimizers[i], path);
+  for_each_entry(document, root, "optimizers", [&](const json& o, const std::string& path) {
     check_keys(o, path, {"label", "name", "parameters"});
     SuiteOptimizer so;
     so.name = require_string(require(o, path, "name"), path + ".name");
@@ -384,7 +386,7 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
                    path + ".parameters");
     so.parameters = parameters;
     suite.optimizers.push_back(std::move(so));
-  }
+  });
   return suite;
 }
 
