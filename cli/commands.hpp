@@ -5,8 +5,12 @@
 // The command files are linked as object files, so a registration is never
 // dropped by the linker.
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace CLI {
 class App;
@@ -22,6 +26,36 @@ struct Dispatch {
 };
 
 using AddCommand = void (*)(CLI::App& app, Dispatch& dispatch);
+
+// A sub-command NAME of `parent`, and the options its flags write into and
+// its action reads (shared: the action outlives the parser's setup):
+//   const auto [cmd, opts] = add_command<RunOptions>(app, "run", "...");
+CLI::App* add_subcommand_to(CLI::App& parent, const std::string& name,
+                            const std::string& description);
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent, const std::string& name,
+                                                           const std::string& description) {
+  return {add_subcommand_to(parent, name, description), std::make_shared<Options>()};
+}
+
+// Makes `action` the one to run when `command` is the sub-command given (CLI11
+// calls a sub-command's callback once it is parsed).
+void on_chosen(CLI::App* command, Dispatch& dispatch, Action action);
+
+// --problem NAME and --problem-options JSON, taken by the commands that make
+// one registered problem (`problem_help` says what an empty NAME means).
+void add_problem_options(CLI::App* command, std::string& problem, std::string& problem_options,
+                         const std::string& problem_help);
+
+// A sub-command of `app` that only groups sub-commands, one of which must be given.
+CLI::App* add_command_group(CLI::App& app, const std::string& name, const std::string& description);
+
+// The end of a command whose result is JSON on stdout and also a file: the
+// result is printed whatever happened to the file, so the work is never lost;
+// when writing it failed (`write_error` not empty) stderr says so, naming
+// `field` and that the `what` is printed above, and the exit status is 1.
+int print_result(const nlohmann::json& result, const std::string& field,
+                 const std::string& write_error, const std::string& what);
 
 struct CommandEntry {
   std::string name;

@@ -127,10 +127,9 @@ int evaluate(const EvaluateOptions& o, nlohmann::json options) {
 }  // namespace
 
 void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
-  auto opts = std::make_shared<EvaluateOptions>();
-  auto* cmd = app.add_subcommand("evaluate", "Evaluate one candidate: f and the problem's details (helicopter: the design)");
-  cmd->add_option("--problem", opts->problem, "problem name (default helicopter)");
-  cmd->add_option("--problem-options", opts->problem_options, "problem options as JSON");
+  const auto [cmd, opts] = add_command<EvaluateOptions>(
+      app, "evaluate", "Evaluate one candidate: f and the problem's details (helicopter: the design)");
+  add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (default helicopter)");
   auto* x_option = cmd->add_option("--x", opts->x, "decision vector, comma separated (z1,...,z8)");
   auto* weights_option = cmd->add_option("--weights", opts->weights,
                             "raw weights n (x = log10 n), for problems tuning weights 10^x (helicopter)");
@@ -139,13 +138,11 @@ void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--export", opts->export_file,
                   "write the controller (named gains, closed loop, step metrics, margins, "
                   "weights) to FILE: .json, .m (MATLAB/Octave) or .py (numpy)");
-  cmd->callback([opts, &dispatch] {
-    dispatch.action = [opts] {
-      const nlohmann::json options = parse_json_text("--problem-options", opts->problem_options);
-      if (opts->x.empty() && opts->weights.empty())
-        throw ConfigError("evaluate: give --x (or --weights for the helicopter)");
-      return evaluate(*opts, options);
-    };
+  on_chosen(cmd, dispatch, [opts] {
+    const nlohmann::json options = parse_json_text("--problem-options", opts->problem_options);
+    if (opts->x.empty() && opts->weights.empty())
+      throw ConfigError("evaluate: give --x (or --weights for the helicopter)");
+    return evaluate(*opts, options);
   });
 }
 

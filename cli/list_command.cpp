@@ -29,29 +29,27 @@ void add_list_command(CLI::App& app, Dispatch& dispatch) {
                                          "parameters and defaults");
   auto as_json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *as_json, "print as JSON (format optbench-list/1)");
-  cmd->callback([as_json, &dispatch] {
-    dispatch.action = [as_json] {
-      if (*as_json) {
-        std::cout << nlohmann::json{{"format", "optbench-list/1"},
-                                    {"optimizers", entries_json(optimizer_registry())},
-                                    {"problems", entries_json(problem_registry())}}
-                         .dump(2)
-                  << "\n";
-        return 0;
-      }
-      std::cout << "Optimisers:\n";
-      const auto origin = [](const std::string& o) {
-        return o == "built-in" ? std::string() : " [" + o + "]";
-      };
-      for (const auto& e : optimizer_registry().entries())
-        std::cout << "  " << e.name << ": " << e.summary << origin(e.origin) << "\n"
-                  << describe(e.parameters);
-      std::cout << "\nProblems:\n";
-      for (const auto& e : problem_registry().entries())
-        std::cout << "  " << e.name << ": " << e.summary << origin(e.origin) << "\n"
-                  << describe(e.parameters);
+  on_chosen(cmd, dispatch, [as_json] {
+    if (*as_json) {
+      std::cout << nlohmann::json{{"format", "optbench-list/1"},
+                                  {"optimizers", entries_json(optimizer_registry())},
+                                  {"problems", entries_json(problem_registry())}}
+                       .dump(2)
+                << "\n";
       return 0;
+    }
+    std::cout << "Optimisers:\n";
+    const auto origin = [](const std::string& o) {
+      return o == "built-in" ? std::string() : " [" + o + "]";
     };
+    for (const auto& e : optimizer_registry().entries())
+      std::cout << "  " << e.name << ": " << e.summary << origin(e.origin) << "\n"
+                << describe(e.parameters);
+    std::cout << "\nProblems:\n";
+    for (const auto& e : problem_registry().entries())
+      std::cout << "  " << e.name << ": " << e.summary << origin(e.origin) << "\n"
+                << describe(e.parameters);
+    return 0;
   });
 }
 

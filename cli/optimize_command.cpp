@@ -68,10 +68,9 @@ class InterruptAndProgress final : public Observer {
 }  // namespace
 
 void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
-  auto opts = std::make_shared<OptimizeOptions>();
-  auto* cmd = app.add_subcommand("optimize", "One seeded run of one optimiser on one problem");
-  cmd->add_option("--problem", opts->problem, "problem name (see `optbench list`)");
-  cmd->add_option("--problem-options", opts->problem_options, "problem options as JSON");
+  const auto [cmd, opts] =
+      add_command<OptimizeOptions>(app, "optimize", "One seeded run of one optimiser on one problem");
+  add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (see `optbench list`)");
   cmd->add_option("--optimizer", opts->optimizer, "optimiser name (see `optbench list`)");
   cmd->add_option("--params", opts->optimizer_options, "optimiser parameters as JSON");
   cmd->add_option("--budget", opts->budget, "evaluation budget, 1 to 2^40 (as in suites)");
@@ -81,83 +80,76 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--out", opts->out,
                   "also write the run as a run file (the format of `optbench run`'s "
                   "DIR/runs/.../run-NNNN.json, with its convergence trace)");
-  cmd->callback([opts, &dispatch] {
-    dispatch.action = [opts] {
-      constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 40;
-      const auto budget = parse_unsigned("--budget", opts->budget, 1, kMaxCount);
-      const auto iterations = parse_unsigned("--iterations", opts->iterations, 0, kMaxCount);
-      const std::uint64_t seed = parse_unsigned("--seed", opts->seed);
-      const nlohmann::json problem_options =
-          parse_json_text("--problem-options", opts->problem_options);
-      const nlohmann::json optimizer_parameters = parse_json_text("--params", opts->optimizer_options);
-      const auto problem = problem_registry().make(opts->problem, problem_options);
-      const auto optimizer = optimizer_registry().make(opts->optimizer, optimizer_parameters);
-      if (!opts->out.empty()) check_writable("--out", opts->out);  // before the work
-      Termination termination;
-      termination.max_evaluations = static_cast<std::int64_t>(budget);
-      if (iterations > 0) termination.max_iterations = static_cast<std::int64_t>(iterations);
-      if (!opts->target.empty()) termination.target = parse_finite_number("--target", opts->target);
-      const auto start = std::chrono::steady_clock::now();
-      const InterruptGuard guard(true);
-      InterruptAndProgress watcher(termination.max_evaluations, ::isatty(STDERR_FILENO) == 1);
-      ConvergenceRecorder recorder;
-      Observer* const observers[] = {&watcher, &recorder};
-      const RunResult r = optimize(*optimizer, *problem, termination, seed, observers);
-      if (interrupt_requested()) {
-        const int sig = interrupt_signal();
-        std::cerr << "optbench: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
-                  << " after " << r.evaluations << " evaluations; no result printed\n";
-        return 128 + sig;
+  on_chosen(cmd, dispatch, [opts] {
+    constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 40;
+    const auto budget = parse_unsigned("--budget", opts->budget, 1, kMaxCount);
+    const auto iterations = parse_unsigned("--iterations", opts->iterations, 0, kMaxCount);
+    const std::uint64_t seed = parse_unsigned("--seed", opts->seed);
+    const nlohmann::json problem_options =
+        parse_json_text("--problem-options", opts->problem_options);
+    const nlohmann::json optimizer_parameters = parse_json_text("--params", opts->optimizer_options);
+    const auto problem = problem_registry().make(opts->problem, problem_options);
+    const auto optimizer = optimizer_registry().make(opts->optimizer, optimizer_parameters);
+    if (!opts->out.empty()) check_writable("--out", opts->out);  // before the work
+    Termination termination;
+    termination.max_evaluations = static_cast<std::int64_t>(budget);
+    if (iterations > 0) termination.max_iterations = static_cast<std::int64_t>(iterations);
+    if (!opts->target.empty()) termination.target = parse_finite_number("--target", opts->target);
+    const auto start = std::chrono::steady_clock::now();
+    const InterruptGuard guard(true);
+    InterruptAndProgress watcher(termination.max_evaluations, ::isatty(STDERR_FILENO) == 1);
+    ConvergenceRecorder recorder;
+    Observer* const observers[] = {&watcher, &recorder};
+    const RunResult r = optimize(*optimizer, *problem, termination, seed, observers);
+    if (interrupt_requested()) {
+      const int sig = interrupt_signal();
+      std::cerr << "optbench: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
+                << " after " << r.evaluations << " evaluations; no result printed\n";
+      return 128 + sig;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    nlohmann::json out{{"format", "optbench-optimize/1"},
+                       {"problem", problem->name()},
+                       {"problem_options", problem_options},
+                       {"budget", budget},
+                       {"iterations_limit", iterations > 0 ? nlohmann::json(iterations)
+                                                           : nlohmann::json()},
+                       {"target", termination.target ? nlohmann::json(*termination.target)
+                                                     : nlohmann::json()},
+                       {"optimizer", optimizer->name()},
+                       {"parameters", optimizer->parameters()},
+                       {"seed", seed},
+                       {"wall_seconds", seconds},
+                       {"build", build_info()}};
+    out.update(run_result_to_json(r));
+    std::string write_error;
+    if (!opts->out.empty()) {
+      RunRecord record;
+      record.suite = "optimize";
+      record.problem_label = record.problem_name = opts->problem;
+      record.problem_options = problem_options;
+      record.optimizer_label = record.optimizer_name = opts->optimizer;
+      record.optimizer_parameters = optimizer_parameters;
+      record.optimizer_effective = optimizer->parameters();
+      record.build = out.at("build");
+      record.seed = seed;
+      record.budget_evaluations = termination.max_evaluations;
+      record.budget_iterations = termination.max_iterations;
+      record.budget_target = termination.target;
+      record.wall_seconds = seconds;
+      record.host = host_name();
+      store_result(record, r, recorder.trace(), *problem);
+      try {
+        write_file_atomically(opts->out, run_record_to_json(record).dump() + "\n");
+        out["run_file"] = opts->out;
+      } catch (const std::exception& e) {
+        write_error = e.what();
+        out["run_file"] = nullptr;
+        out["write_error"] = write_error;
       }
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      nlohmann::json out{{"format", "optbench-optimize/1"},
-                         {"problem", problem->name()},
-                         {"problem_options", problem_options},
-                         {"budget", budget},
-                         {"iterations_limit", iterations > 0 ? nlohmann::json(iterations)
-                                                             : nlohmann::json()},
-                         {"target", termination.target ? nlohmann::json(*termination.target)
-                                                       : nlohmann::json()},
-                         {"optimizer", optimizer->name()},
-                         {"parameters", optimizer->parameters()},
-                         {"seed", seed},
-                         {"wall_seconds", seconds},
-                         {"build", build_info()}};
-      out.update(run_result_to_json(r));
-      std::string write_error;
-      if (!opts->out.empty()) {
-        RunRecord record;
-        record.suite = "optimize";
-        record.problem_label = record.problem_name = opts->problem;
-        record.problem_options = problem_options;
-        record.optimizer_label = record.optimizer_name = opts->optimizer;
-        record.optimizer_parameters = optimizer_parameters;
-        record.optimizer_effective = optimizer->parameters();
-        record.build = out.at("build");
-        record.seed = seed;
-        record.budget_evaluations = termination.max_evaluations;
-        record.budget_iterations = termination.max_iterations;
-        record.budget_target = termination.target;
-        record.wall_seconds = seconds;
-        record.host = host_name();
-        store_result(record, r, recorder.trace(), *problem);
-        try {
-          write_file_atomically(opts->out, run_record_to_json(record).dump() + "\n");
-          out["run_file"] = opts->out;
-        } catch (const std::exception& e) {
-          write_error = e.what();
-          out["run_file"] = nullptr;
-          out["write_error"] = write_error;
-        }
-      }
-      std::cout << out.dump(2) << "\n";
-      if (!write_error.empty()) {
-        std::cerr << "optbench: error: --out: " << write_error << " (the result is printed above)\n";
-        return 1;
-      }
-      return 0;
-    };
+    }
+    return print_result(out, "--out", write_error, "result");
   });
 }
 

@@ -48,24 +48,22 @@ void add_export_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--to", *to, "output folder for ioh/coco (default DIR/ioh or DIR/coco)");
   cmd->add_flag("--no-strict", *no_strict,
                 "exit 0 even when DIR does not hold exactly the run files its suite expects");
-  cmd->callback([dir, no_strict, format, to, &dispatch] {
-    dispatch.action = [dir, no_strict, format, to] {
-      const LoadedResults results = load_results(*dir);
-      std::size_t n = 0;
-      std::string where = *dir + "/*.csv";
-      if (*format == "csv") {
-        n = export_csv(*dir, results);
-      } else {
-        const std::filesystem::path target =
-            to->empty() ? std::filesystem::path(*dir) / *format : std::filesystem::path(*to);
-        n = *format == "ioh" ? export_ioh(results, target) : export_coco(results, target);
-        where = target.string();
-      }
-      std::cerr << "optbench: exported " << n << " runs of " << results.expected << " expected to "
-                << where << "\n";
-      const bool whole = tell_what_was_ignored(results.ignored, results.missing, results.failed.size());
-      return whole || *no_strict ? 0 : 1;
-    };
+  on_chosen(cmd, dispatch, [dir, no_strict, format, to] {
+    const LoadedResults results = load_results(*dir);
+    std::size_t n = 0;
+    std::string where = *dir + "/*.csv";
+    if (*format == "csv") {
+      n = export_csv(*dir, results);
+    } else {
+      const std::filesystem::path target =
+          to->empty() ? std::filesystem::path(*dir) / *format : std::filesystem::path(*to);
+      n = *format == "ioh" ? export_ioh(results, target) : export_coco(results, target);
+      where = target.string();
+    }
+    std::cerr << "optbench: exported " << n << " runs of " << results.expected << " expected to "
+              << where << "\n";
+    const bool whole = tell_what_was_ignored(results.ignored, results.missing, results.failed.size());
+    return whole || *no_strict ? 0 : 1;
   });
 }
 
@@ -76,9 +74,8 @@ void add_report_command(CLI::App& app, Dispatch& dispatch) {
     bool no_plots = false;
     bool no_strict = false;
   };
-  auto opts = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "report", "Statistics (stats.json), figures (figures/*.png, *.svg) and DIR/report.md");
+  const auto [cmd, opts] = add_command<Options>(
+      app, "report", "Statistics (stats.json), figures (figures/*.png, *.svg) and DIR/report.md");
   cmd->add_option("dir", opts->dir, "results directory of `optbench run`")->required();
   cmd->add_flag("--no-plots", opts->no_plots, "skip the figures (no Python needed)");
   cmd->add_flag("--no-strict", opts->no_strict,
@@ -87,20 +84,18 @@ void add_report_command(CLI::App& app, Dispatch& dispatch) {
                   "Python interpreter with matplotlib (default /usr/bin/python3)");
   cmd->add_option("--plot-script", opts->report.plot_script,
                   "plotting script (default: share/optbench/scripts/report.py next to the executable)");
-  cmd->callback([opts, &dispatch] {
-    dispatch.action = [opts] {
-      opts->report.plots = !opts->no_plots;
-      if (opts->report.plot_script.empty())
-        opts->report.plot_script = (data_directory() / "scripts" / "report.py").string();
-      const ReportOutcome outcome = write_report(opts->dir, opts->report);
-      std::cerr << "optbench: wrote " << outcome.markdown.string() << "\n";
-      const bool whole = tell_what_was_ignored(outcome.ignored, outcome.missing, outcome.failed_runs);
-      if (!outcome.figures && !opts->no_plots) {
-        std::cerr << "optbench: error: " << outcome.figure_error << "\n";
-        return 1;
-      }
-      return whole || opts->no_strict ? 0 : 1;
-    };
+  on_chosen(cmd, dispatch, [opts] {
+    opts->report.plots = !opts->no_plots;
+    if (opts->report.plot_script.empty())
+      opts->report.plot_script = (data_directory() / "scripts" / "report.py").string();
+    const ReportOutcome outcome = write_report(opts->dir, opts->report);
+    std::cerr << "optbench: wrote " << outcome.markdown.string() << "\n";
+    const bool whole = tell_what_was_ignored(outcome.ignored, outcome.missing, outcome.failed_runs);
+    if (!outcome.figures && !opts->no_plots) {
+      std::cerr << "optbench: error: " << outcome.figure_error << "\n";
+      return 1;
+    }
+    return whole || opts->no_strict ? 0 : 1;
   });
 }
 

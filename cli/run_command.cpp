@@ -59,9 +59,8 @@ int report(const RunOptions& o, const RunnerSummary& s) {
 }  // namespace
 
 void add_run_command(CLI::App& app, Dispatch& dispatch) {
-  auto opts = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand("run", "Run a benchmark suite (JSON file) and write one result "
-                                        "file per run under DIR/runs/");
+  const auto [cmd, opts] = add_command<RunOptions>(
+      app, "run", "Run a benchmark suite (JSON file) and write one result file per run under DIR/runs/");
   cmd->add_option("suite", opts->suite, "suite file (see harness/README.md)")->required();
   cmd->add_option("--out", opts->out, "results directory")->required();
   // A named range: CLI::NonNegativeNumber's message would print the upper
@@ -82,37 +81,35 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
                   "--array=1-N); the N shards may write into one DIR at the same time");
   cmd->add_flag("--rank0-idle", opts->rank0_idle,
                 "under MPI: rank 0 only hands out jobs and writes files (for many ranks)");
-  cmd->callback([opts, &dispatch] {
-    dispatch.action = [opts] {
-      RunnerOptions options;
-      options.threads = opts->threads;
-      options.resume = opts->resume;
-      options.quiet = opts->quiet;
-      options.only = opts->only;
-      options.handle_sigint = true;
-      if (!opts->shard.empty()) options.shard = parse_shard(opts->shard);
-      if (mpi_launch_size() > 1) {
+  on_chosen(cmd, dispatch, [opts] {
+    RunnerOptions options;
+    options.threads = opts->threads;
+    options.resume = opts->resume;
+    options.quiet = opts->quiet;
+    options.only = opts->only;
+    options.handle_sigint = true;
+    if (!opts->shard.empty()) options.shard = parse_shard(opts->shard);
+    if (mpi_launch_size() > 1) {
 #ifdef OPTBENCH_HAVE_MPI
-        MpiOptions mpi;
-        mpi.rank0_runs_jobs = !opts->rank0_idle;
-        const MpiOutcome m = run_suite_mpi(opts->suite, opts->out, options, mpi);
-        if (m.rank != 0) return m.exit_code;
-        if (!opts->quiet && m.worker_jobs > 0)
-          std::cerr << "optbench: " << m.ranks << " MPI ranks; rank 0 per job from other ranks: "
-                    << static_cast<long>(m.rank0_message_us + 0.5)
-                    << " us receive + dispatch, " << static_cast<long>(m.rank0_write_us + 0.5)
-                    << " us atomic write (" << m.worker_jobs << " jobs)\n";
-        const int code = report(*opts, m.summary);
-        return code != 0 ? code : m.exit_code;
+      MpiOptions mpi;
+      mpi.rank0_runs_jobs = !opts->rank0_idle;
+      const MpiOutcome m = run_suite_mpi(opts->suite, opts->out, options, mpi);
+      if (m.rank != 0) return m.exit_code;
+      if (!opts->quiet && m.worker_jobs > 0)
+        std::cerr << "optbench: " << m.ranks << " MPI ranks; rank 0 per job from other ranks: "
+                  << static_cast<long>(m.rank0_message_us + 0.5)
+                  << " us receive + dispatch, " << static_cast<long>(m.rank0_write_us + 0.5)
+                  << " us atomic write (" << m.worker_jobs << " jobs)\n";
+      const int code = report(*opts, m.summary);
+      return code != 0 ? code : m.exit_code;
 #else
-        throw ConfigError("this optbench was built without MPI (configure with -DOPTBENCH_MPI=ON "
-                          "and an MPI library installed); under mpirun every rank would run the "
-                          "whole suite. Run one process, or use --shard I/N");
+      throw ConfigError("this optbench was built without MPI (configure with -DOPTBENCH_MPI=ON "
+                        "and an MPI library installed); under mpirun every rank would run the "
+                        "whole suite. Run one process, or use --shard I/N");
 #endif
-      }
-      const Suite suite = load_suite_file(opts->suite);
-      return report(*opts, run_suite(suite, opts->out, options));
-    };
+    }
+    const Suite suite = load_suite_file(opts->suite);
+    return report(*opts, run_suite(suite, opts->out, options));
   });
 }
 

@@ -103,11 +103,9 @@ json suite_schema() {
 void add_schema_command(CLI::App& app, Dispatch& dispatch) {
   auto* cmd = app.add_subcommand(
       "schema", "Print a JSON Schema (draft 2020-12) of suite files, from the registries");
-  cmd->callback([&dispatch] {
-    dispatch.action = [] {
-      std::cout << suite_schema().dump(2) << "\n";
-      return 0;
-    };
+  on_chosen(cmd, dispatch, [] {
+    std::cout << suite_schema().dump(2) << "\n";
+    return 0;
   });
 }
 

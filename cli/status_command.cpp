@@ -92,13 +92,14 @@ int show_status(const StatusOptions& o) {
 }  // namespace
 
 void add_status_command(CLI::App& app, Dispatch& dispatch) {
-  auto opts = std::make_shared<StatusOptions>();
-  auto* cmd = app.add_subcommand("status", "Show which runs of a results directory are complete, "
-                                           "missing or failed (exit 0 when all are complete)");
+  const auto [cmd, opts] = add_command<StatusOptions>(
+      app, "status",
+      "Show which runs of a results directory are complete, missing or failed (exit 0 when all are "
+      "complete)");
   cmd->add_option("dir", opts->dir, "results directory (holds suite.json)")->required();
   cmd->add_option("--suite", opts->suite, "also say whether this suite file matches the directory");
   cmd->add_option("--list", opts->list, "list at most N incomplete runs")->capture_default_str();
-  cmd->callback([opts, &dispatch] { dispatch.action = [opts] { return show_status(*opts); }; });
+  on_chosen(cmd, dispatch, [opts] { return show_status(*opts); });
 }
 
 OPTBENCH_REGISTER_COMMAND("status", 55, add_status_command);

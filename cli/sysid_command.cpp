@@ -9,14 +9,13 @@
 #include <map>
 #include <sstream>
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
 #include "optbench/core/optimizer.hpp"
 #include "optbench/cli/commands.hpp"
+#include "optbench/harness/atomic_file.hpp"
 #include "optbench/harness/interrupt.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/version.hpp"
@@ -158,22 +157,6 @@ int run_generate(const GenerateOptions& o) {
   return 0;
 }
 
-// Fails before any work when `path` cannot be written: its directory is
-// missing or not writable (probed by creating and removing a sibling file).
-void check_writable(const std::string& field, const std::string& path) {
-  const std::filesystem::path target(path);
-  const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw ConfigError(field + ": directory '" + dir.string() + "' of '" + path + "' does not exist");
-  const auto probe = dir / (".optbench-write-probe-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(probe);
-    if (!out) throw ConfigError(field + ": '" + path + "' cannot be written (directory not writable)");
-  }
-  std::filesystem::remove(probe, ec);
-}
-
 int run_identify(const IdentifyCliOptions& o) {
   if (o.out_model.empty()) throw ConfigError("--out: a model file to write is required");
   check_writable("--out", o.out_model);
@@ -274,12 +257,7 @@ int run_identify(const IdentifyCliOptions& o) {
     out["model"] = heli::model_to_json(model);
     out["write_error"] = write_error;
   }
-  std::cout << out.dump(2) << "\n";
-  if (!write_error.empty()) {
-    std::cerr << "optbench: error: --out: " << write_error << " (the model is printed above)\n";
-    return 1;
-  }
-  return 0;
+  return print_result(out, "--out", write_error, "model");
 }
 
 int run_validate(const ValidateOptions& o) {
@@ -358,12 +336,46 @@ static CLI::Validator seed_validator(const std::string& field) {
       "UINT64");
 }
 
-void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
-  auto* sysid = app.add_subcommand("sysid", "System identification from hover flight records");
-  sysid->require_subcommand(1);
+namespace {
 
-  auto g = std::make_shared<GenerateOptions>();
-  auto* gen = sysid->add_subcommand("generate", "Simulate hover flight records from a model");
+// `sysid NAME` with its options and its action, run(options) with SIGINT and
+// SIGTERM caught: an interruption says on stderr that it left `what` (e.g.
+// "no model written") and exits 128 + signal.
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_sysid_subcommand(
+    CLI::App& sysid, Dispatch& dispatch, const char* name, const char* description,
+    const char* what, int (*run)(const Options&)) {
+  auto command = add_command<Options>(sysid, name, description);
+  on_chosen(command.first, dispatch, [name, what, run, options = command.second] {
+    const InterruptGuard guard(true);
+    try {
+      return run(*options);
+    } catch (const Interrupted& stopped) {
+      return report_interrupt(name, stopped, what);
+    }
+  });
+  return command;
+}
+
+// The options identify and validate share.
+void add_records_option(CLI::App* command, std::string& records) {
+  command->add_option("--records", records, "directory of *.csv or comma-separated files")->required();
+}
+void add_true_model_option(CLI::App* command, std::string& file) {
+  command->add_option("--true-model", file, "known true model: report relative errors");
+}
+void add_passes_option(CLI::App* command, int& passes) {
+  command->add_option("--passes", passes, "eq. (2) smoothing passes")->check(CLI::Range(0, 20));
+}
+
+}  // namespace
+
+void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
+  auto* sysid = add_command_group(app, "sysid", "System identification from hover flight records");
+
+  const auto [gen, g] = add_sysid_subcommand(*sysid, dispatch, "generate",
+                                             "Simulate hover flight records from a model",
+                                             "no records written", run_generate);
   gen->add_option("--model", g->model_file, "heli model file (default: built-in Mettler R-50)");
   gen->add_option("--out", g->out_dir, "output directory")->required();
   gen->add_option("--records", g->generator.records, "number of records (1..20)");
@@ -374,60 +386,32 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   gen->add_option("--pilot-delay", g->generator.pilot_delay, "pilot delay in seconds");
   gen->add_option("--excitation", g->generator.excitation, "excitation amplitude multiplier");
   gen->add_option("--rate", g->generator.rate, "sample rate in Hz");
-  gen->callback([g, &dispatch] {
-    dispatch.action = [g] {
-      const InterruptGuard guard(true);
-      try {
-        return run_generate(*g);
-      } catch (const Interrupted& stopped) {
-        return report_interrupt("generate", stopped, "no records written");
-      }
-    };
-  });
 
-  auto i = std::make_shared<IdentifyCliOptions>();
-  auto* id = sysid->add_subcommand("identify", "Identify the model's parameters from records");
-  id->add_option("--records", i->records, "directory of *.csv or comma-separated files")->required();
+  const auto [id, i] = add_sysid_subcommand(*sysid, dispatch, "identify",
+                                             "Identify the model's parameters from records",
+                                             "no model written", run_identify);
+  add_records_option(id, i->records);
   id->add_option("--out", i->out_model, "model file to write (heli format)")->required();
   id->add_option("--prior", i->prior_file, "model file for parameters not identified");
-  id->add_option("--true-model", i->true_model_file, "known true model: report relative errors");
+  add_true_model_option(id, i->true_model_file);
   id->add_option("--submodels", i->submodels, "comma-separated: attitude,velocity,heave-yaw");
   id->add_option("--optimizer", i->optimizer, "global search optimiser (see `optbench list`)");
   id->add_option("--params", i->optimizer_params, "optimiser parameters as JSON");
   id->add_option("--budget", i->budget, "evaluations per sub-model")->check(CLI::PositiveNumber);
   id->add_option("--seed", i->seed, "seed")->check(seed_validator("--seed"));
-  id->add_option("--passes", i->passes, "eq. (2) smoothing passes")->check(CLI::Range(0, 20));
+  add_passes_option(id, i->passes);
   id->add_option("--search-cost", i->search_cost, "oe or pem, for the global search");
   id->add_option("--refine-cost", i->refine_cost, "oe or pem, for Levenberg-Marquardt");
   id->add_option("--lm-iterations", i->lm_iterations, "LM iteration limit")->check(CLI::Range(0, 10000));
-  id->callback([i, &dispatch] {
-    dispatch.action = [i] {
-      const InterruptGuard guard(true);
-      try {
-        return run_identify(*i);
-      } catch (const Interrupted& stopped) {
-        return report_interrupt("identify", stopped, "no model written");
-      }
-    };
-  });
 
-  auto v = std::make_shared<ValidateOptions>();
-  auto* val = sysid->add_subcommand("validate", "Fit of a model's simulated responses to records");
+  const auto [val, v] = add_sysid_subcommand(*sysid, dispatch, "validate",
+                                             "Fit of a model's simulated responses to records",
+                                             "no result printed", run_validate);
   val->add_option("--model", v->model_file, "heli model file")->required();
-  val->add_option("--records", v->records, "directory of *.csv or comma-separated files")->required();
-  val->add_option("--true-model", v->true_model_file, "known true model: report relative errors");
+  add_records_option(val, v->records);
+  add_true_model_option(val, v->true_model_file);
   val->add_option("--trace-out", v->trace_out, "CSV of measured vs model phi, theta, r (first record)");
-  val->add_option("--passes", v->passes, "eq. (2) smoothing passes")->check(CLI::Range(0, 20));
-  val->callback([v, &dispatch] {
-    dispatch.action = [v] {
-      const InterruptGuard guard(true);
-      try {
-        return run_validate(*v);
-      } catch (const Interrupted& stopped) {
-        return report_interrupt("validate", stopped, "no result printed");
-      }
-    };
-  });
+  add_passes_option(val, v->passes);
 }
 
 OPTBENCH_REGISTER_COMMAND("sysid", 40, add_sysid_command);

@@ -361,11 +361,10 @@ int write_convergence(const ConvergenceOptions& o) {
 }  // namespace
 
 void add_paper_command(CLI::App& app, Dispatch& dispatch) {
-  auto* cmd = app.add_subcommand("paper", "Data of the paper reproduction (results/paper)");
-  cmd->require_subcommand(1);
+  auto* cmd = add_command_group(app, "paper", "Data of the paper reproduction (results/paper)");
 
-  auto fo = std::make_shared<FiguresOptions>();
-  auto* figures = cmd->add_subcommand("figures", "Figs. 9-13 and margins for two weightings");
+  const auto [figures, fo] =
+      add_command<FiguresOptions>(*cmd, "figures", "Figs. 9-13 and margins for two weightings");
   figures->add_option("--model", fo->model_file, "model file; default: Mettler R-50");
   figures->add_option("--best", fo->best, "tuned z1..z8, spaces or commas")
       ->required()
@@ -376,32 +375,30 @@ void add_paper_command(CLI::App& app, Dispatch& dispatch) {
   figures->add_option("--rho", fo->rho, "Kalman weight of the LQG/LTR controller");
   figures->add_option("--seed", fo->seed, "seed of the flight test's noise and gusts");
   figures->add_option("--out", fo->out, "output folder");
-  figures->callback([fo, &dispatch] {
-    dispatch.action = [fo] {
-      const heli::Model model = paper::load_model_or_default(fo->model_file);
-      paper::check_rho(fo->rho);
-      std::map<std::string, Design> designs;
-      designs["best"] = heli::design_lqg(
-          model, heli::Weights::from_exponents(paper::decision_vector("--best", fo->best)), fo->rho);
-      designs["baseline"] = heli::design_lqg(
-          model, heli::Weights::from_exponents(paper::decision_vector("--baseline", fo->baseline)),
-          fo->rho);
-      const fs::path dir(fo->out);
-      fs::create_directories(dir);
-      write_steps(dir, designs, model);
-      write_recovery(dir, designs);
-      write_margins(dir, designs);
-      write_flight(dir, designs, model, fo->seed);
-      std::cout << "wrote Figs. 9-13 data to " << dir.string() << "\n";
-      return 0;
-    };
+  on_chosen(figures, dispatch, [fo] {
+    const heli::Model model = paper::load_model_or_default(fo->model_file);
+    paper::check_rho(fo->rho);
+    std::map<std::string, Design> designs;
+    designs["best"] = heli::design_lqg(
+        model, heli::Weights::from_exponents(paper::decision_vector("--best", fo->best)), fo->rho);
+    designs["baseline"] = heli::design_lqg(
+        model, heli::Weights::from_exponents(paper::decision_vector("--baseline", fo->baseline)),
+        fo->rho);
+    const fs::path dir(fo->out);
+    fs::create_directories(dir);
+    write_steps(dir, designs, model);
+    write_recovery(dir, designs);
+    write_margins(dir, designs);
+    write_flight(dir, designs, model, fo->seed);
+    std::cout << "wrote Figs. 9-13 data to " << dir.string() << "\n";
+    return 0;
   });
 
-  auto co = std::make_shared<ConvergenceOptions>();
-  auto* conv = cmd->add_subcommand("convergence", "Fig. 8 data from a results directory");
+  const auto [conv, co] =
+      add_command<ConvergenceOptions>(*cmd, "convergence", "Fig. 8 data from a results directory");
   conv->add_option("--runs", co->runs, "results directory of `optbench run`")->required();
   conv->add_option("--out", co->out, "output folder");
-  conv->callback([co, &dispatch] { dispatch.action = [co] { return write_convergence(*co); }; });
+  on_chosen(conv, dispatch, [co] { return write_convergence(*co); });
 }
 
 OPTBENCH_REGISTER_COMMAND("paper", 90, add_paper_command);

@@ -32,9 +32,8 @@ struct RobustnessOptions {
 }  // namespace
 
 void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
-  auto opts = std::make_shared<RobustnessOptions>();
-  auto* cmd = app.add_subcommand(
-      "robustness", "Margins at the plant input and a model-uncertainty Monte Carlo (JSON)");
+  const auto [cmd, opts] = add_command<RobustnessOptions>(
+      app, "robustness", "Margins at the plant input and a model-uncertainty Monte Carlo (JSON)");
   cmd->add_option("--model", opts->model_file,
                   "helicopter model file (optbench-helicopter-model/1); default: Mettler R-50");
   cmd->add_option("--x", opts->z,
@@ -46,25 +45,23 @@ void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--spread", opts->spread, "each parameter scaled by 1 + U(-spread, spread)");
   cmd->add_option("--seed", opts->seed, "seed of the perturbation draws");
   cmd->add_option("--samples-csv", opts->samples_csv, "also write one CSV row per sample here");
-  cmd->callback([opts, &dispatch] {
-    dispatch.action = [opts] {
-      const heli::Model model = paper::load_model_or_default(opts->model_file);
-      const auto z = paper::decision_vector("--x", opts->z);
-      paper::check_rho(opts->rho);
-      const heli::Design design = heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
-      const heli::MonteCarloResult mc =
-          heli::monte_carlo(model, design, opts->samples, opts->spread, opts->seed);
-      nlohmann::json out;
-      out["model"] = model.name;
-      out["z"] = z;
-      out["rho"] = opts->rho;
-      out["margins"] = paper::margins_json(design);
-      out["monte_carlo"] = paper::monte_carlo_json(mc);
-      out["build"] = build_info();
-      if (!opts->samples_csv.empty()) paper::write_monte_carlo_csv(opts->samples_csv, mc);
-      std::cout << out.dump(2) << "\n";
-      return 0;
-    };
+  on_chosen(cmd, dispatch, [opts] {
+    const heli::Model model = paper::load_model_or_default(opts->model_file);
+    const auto z = paper::decision_vector("--x", opts->z);
+    paper::check_rho(opts->rho);
+    const heli::Design design = heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
+    const heli::MonteCarloResult mc =
+        heli::monte_carlo(model, design, opts->samples, opts->spread, opts->seed);
+    nlohmann::json out;
+    out["model"] = model.name;
+    out["z"] = z;
+    out["rho"] = opts->rho;
+    out["margins"] = paper::margins_json(design);
+    out["monte_carlo"] = paper::monte_carlo_json(mc);
+    out["build"] = build_info();
+    if (!opts->samples_csv.empty()) paper::write_monte_carlo_csv(opts->samples_csv, mc);
+    std::cout << out.dump(2) << "\n";
+    return 0;
   });
 }
 
