@@ -32,6 +32,10 @@ template <class T>
 class Registry {
  public:
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
+  // With `entries` added in order (ConfigError on a repeated name).
+  Registry(std::string kind, std::vector<RegistryEntry<T>> entries) : Registry(std::move(kind)) {
+    for (auto& entry : entries) add(std::move(entry));
+  }
   // Adds an entry; a second entry of the same name is a ConfigError.
   void add(RegistryEntry<T> entry) {
     if (entry.name.empty()) throw ConfigError(kind_ + " registry: an entry needs a name");

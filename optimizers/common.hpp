@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/evaluator.hpp"
 #include "optbench/core/parameters.hpp"
 #include "optbench/core/rng.hpp"
 #include "optbench/core/types.hpp"
@@ -59,6 +60,24 @@ void select_not_worse(Population& pop, Eigen::VectorXd& values, const Population
       values(i) = trial_values(i);
       replaced(i);
     }
+  }
+}
+
+// The generation loop of a population optimiser that evaluates one batch per
+// generation: until the evaluator says stop, `propose()` fills `batch`, the
+// evaluator evaluates it into `values`, and `select()` takes it into the
+// population and the generation ends (Evaluator::end_iteration). When the
+// batch used up the budget (its tail is then +inf, not evaluated) the run
+// ends there, without selecting from it or counting the generation.
+template <class Propose, class Select>
+void evolve_generations(Evaluator& evaluator, const Population& batch, Eigen::VectorXd& values,
+                        Propose&& propose, Select&& select) {
+  while (!evaluator.should_stop()) {
+    propose();
+    evaluator.evaluate(batch, values);
+    if (evaluator.should_stop()) return;
+    select();
+    evaluator.end_iteration();
   }
 }
 

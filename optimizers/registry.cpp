@@ -14,20 +14,11 @@ namespace optbench {
 namespace {
 
 Registry<Optimizer>& registry() {
-  static Registry<Optimizer> r = [] {
-    Registry<Optimizer> built_in("optimizer");
-    // One line per built-in optimiser:
-    built_in.add(abc_optimizer_entry());
-    built_in.add(ga_optimizer_entry());
-    built_in.add(de_optimizer_entry());
-    built_in.add(pso_optimizer_entry());
-    built_in.add(lshade_optimizer_entry());
-    built_in.add(jade_optimizer_entry());
-    built_in.add(jde_optimizer_entry());
-    built_in.add(cmaes_optimizer_entry());
-    built_in.add(random_optimizer_entry());
-    return built_in;
-  }();
+  // One entry per built-in optimiser, in the order `optbench list` shows them.
+  static Registry<Optimizer> r(
+      "optimizer", {abc_optimizer_entry(), ga_optimizer_entry(), de_optimizer_entry(),
+                    pso_optimizer_entry(), lshade_optimizer_entry(), jade_optimizer_entry(),
+                    jde_optimizer_entry(), cmaes_optimizer_entry(), random_optimizer_entry()});
   return r;
 }
 

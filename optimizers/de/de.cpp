@@ -52,7 +52,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     return midpoint_repair(v, pop(j, i), bounds.lower(j), bounds.upper(j));
   };
 
-  while (!evaluator.should_stop()) {
+  const auto propose = [&] {
     if (kind == Kind::pbest) {
       const std::vector<Eigen::Index> order = ranked(values);
       for (Eigen::Index i = 0; i < np; ++i) {
@@ -86,11 +86,10 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
         }
       }
     }
-    evaluator.evaluate(trials, trial_values);
-    if (evaluator.should_stop()) break;
+  };
+  evolve_generations(evaluator, trials, trial_values, propose, [&] {
     select_not_worse(pop, values, trials, trial_values, [](Eigen::Index) {});
-    evaluator.end_iteration();
-  }
+  });
 }
 
 }  // namespace

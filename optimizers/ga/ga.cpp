@@ -94,7 +94,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     return best;
   };
 
-  while (!evaluator.should_stop()) {
+  const auto breed = [&] {
     for (Eigen::Index c = 0; c < children; c += 2) {
       const Eigen::Index p1 = tournament(), p2 = tournament();
       auto a = offspring.col(c);
@@ -113,10 +113,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
           offspring(j, c) =
               polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j),
                                   mutation_exponent, rng);
-
-    evaluator.evaluate(offspring, offspring_values);
-    if (evaluator.should_stop()) break;
-
+  };
+  const auto select = [&] {
     // Elites by value (ties broken by index, so the order is deterministic).
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + elites, order.end(),
@@ -131,8 +129,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     next_values.tail(children) = offspring_values;
     pop.swap(next);
     values.swap(next_values);
-    evaluator.end_iteration();
-  }
+  };
+  evolve_generations(evaluator, offspring, offspring_values, breed, select);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     }
   };
 
-  while (!evaluator.should_stop()) {
+  const auto move_swarm = [&] {
     update_informants();
     for (Eigen::Index i = 0; i < n; ++i) {
       const Eigen::Index g = informant[static_cast<std::size_t>(i)];
@@ -85,8 +85,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
         v(j, i) = vel;
       }
     }
-    evaluator.evaluate(x, values);
-    if (evaluator.should_stop()) break;
+  };
+  const auto update_personal_bests = [&] {
     for (Eigen::Index i = 0; i < n; ++i) {
       if (values(i) < personal_values(i)) {
         personal.col(i) = x.col(i);
@@ -94,8 +94,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
         if (values(i) < personal_values(global)) global = i;
       }
     }
-    evaluator.end_iteration();
-  }
+  };
+  evolve_generations(evaluator, x, values, move_swarm, update_personal_bests);
 }
 
 }  // namespace
