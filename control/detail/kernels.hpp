@@ -57,6 +57,24 @@ struct SignIterationSettings {
   double stop_scaling_below = 1e-2;
 };
 
+// Step k of partial pivoting over rows k..n-1 (Higham 2002, section 9.1): the
+// row p with the largest |a(p, k)| (the first of equals) is swapped into row
+// k; `largest` = |a(k, k)| after the swap. Returns p, or -1 (nothing swapped)
+// when that pivot is zero or not finite.
+template <class Dense>
+int partial_pivot(Dense& a, int k, int n, double& largest) {
+  int p = k;
+  largest = std::abs(a(k, k));
+  for (int i = k + 1; i < n; ++i)
+    if (std::abs(a(i, k)) > largest) {
+      largest = std::abs(a(i, k));
+      p = i;
+    }
+  if (!(largest > 0.0) || !std::isfinite(largest)) return -1;
+  if (p != k) a.row(k).swap(a.row(p));
+  return p;
+}
+
 // In-place inverse by Gauss-Jordan elimination with partial pivoting (Higham,
 // "Accuracy and Stability of Numerical Algorithms", 2nd ed. 2002, section
 // 14.4): n^3 multiply-adds as rank-1 updates of whole columns, against
@@ -71,16 +89,10 @@ bool gauss_jordan_inverse(Eigen::Matrix<double, N, N>& a, double& log_abs_det) {
   Eigen::Matrix<double, 1, N> pivot_row(n);
   log_abs_det = 0.0;
   for (int k = 0; k < n; ++k) {
-    int p = k;
-    double largest = std::abs(a(k, k));
-    for (int i = k + 1; i < n; ++i)
-      if (std::abs(a(i, k)) > largest) {
-        largest = std::abs(a(i, k));
-        p = i;
-      }
-    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    double largest = 0.0;
+    const int p = partial_pivot(a, k, n, largest);
+    if (p < 0) return false;
     swapped_with(k) = p;
-    if (p != k) a.row(k).swap(a.row(p));
     const double pivot = a(k, k);
     log_abs_det += std::log(largest);
     a(k, k) = 1.0;
@@ -120,16 +132,10 @@ bool gauss_jordan_inverse_padded(Eigen::Matrix<double, P, N>& a, double& log_abs
   double pivot_row[N];
   log_abs_det = 0.0;
   for (int k = 0; k < N; ++k) {
-    int p = k;
-    double largest = std::abs(a(k, k));
-    for (int i = k + 1; i < N; ++i)
-      if (std::abs(a(i, k)) > largest) {
-        largest = std::abs(a(i, k));
-        p = i;
-      }
-    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    double largest = 0.0;
+    const int p = partial_pivot(a, k, N, largest);
+    if (p < 0) return false;
     swapped_with[k] = p;
-    if (p != k) a.row(k).swap(a.row(p));
     const double pivot = a(k, k);
     if (want_log_det) log_abs_det += std::log(largest);
     a(k, k) = 1.0;

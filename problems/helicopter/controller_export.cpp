@@ -160,11 +160,13 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
 
 namespace {
 
-// The first two lines of both scripts: the format and the structure, as
-// comments starting with `comment`.
-void write_script_header(std::ostream& out, const json& controller, const char* comment) {
+// A script begun with the two lines both kinds start with: the format and
+// the structure, as comments starting with `comment`.
+std::ostringstream script_start(const json& controller, const char* comment) {
+  std::ostringstream out;
   out << comment << " Controller exported by optbench (" << controller.value("format", "") << ")\n"
       << comment << " " << controller.value("structure", "") << "\n";
+  return out;
 }
 
 // The numbers of a JSON array, full precision, `separator` between them.
@@ -176,8 +178,7 @@ void write_numbers(std::ostream& out, const json& numbers, const char* separator
 }  // namespace
 
 std::string controller_to_matlab(const json& controller) {
-  std::ostringstream out;
-  write_script_header(out, controller, "%");
+  std::ostringstream out = script_start(controller, "%");
   out << "ctrl = struct();\n";
   for (const auto& [name, m] : controller.at("matrices").items()) {
     out << "% " << name << ": rows";
@@ -214,8 +215,7 @@ std::string controller_to_matlab(const json& controller) {
 }
 
 std::string controller_to_python(const json& controller) {
-  std::ostringstream out;
-  write_script_header(out, controller, "#");
+  std::ostringstream out = script_start(controller, "#");
   out << "import numpy as np\n\nctrl = {}\nnames = {}\n";
   for (const auto& [name, m] : controller.at("matrices").items()) {
     out << "ctrl[\"" << name << "\"] = np.array([";

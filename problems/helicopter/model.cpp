@@ -37,51 +37,51 @@ void Model::set(std::string_view parameter, double value) {
   values[static_cast<std::size_t>(i)] = value;
 }
 
+namespace {
+
+// Where an identified parameter stands in A or B of eq. (1) (DEFINITION.md
+// section 1): entry (row, column) = the parameter's value.
+struct Placement {
+  int row, column;
+  std::string_view parameter;
+};
+
+constexpr Placement a_placements[] = {
+    {u, u, "X_u"},     {v, v, "Y_v"},     {w, w, "Z_w"},     {w, a_s, "Z_a"},
+    {w, b_s, "Z_b"},   {w, r, "Z_r"},     {q, u, "M_u"},     {q, v, "M_v"},
+    {q, a_s, "M_a"},   {p, u, "L_u"},     {p, v, "L_v"},     {p, b_s, "L_b"},
+    {a_s, b_s, "A_b"}, {b_s, a_s, "B_a"}, {r, v, "N_v"},     {r, p, "N_p"},
+    {r, r, "N_r"}};
+
+constexpr Placement b_placements[] = {
+    {w, col, "Z_col"},   {a_s, lat, "A_lat"}, {a_s, lon, "A_lon"}, {b_s, lat, "B_lat"},
+    {b_s, lon, "B_lon"}, {r, col, "N_col"},   {r, ped, "N_ped"}};
+
+}  // namespace
+
 Model::StateMatrix Model::a_matrix() const {
   const auto g = gravity;
   StateMatrix a = StateMatrix::Zero();
-  a(u, u) = get("X_u");
+  for (const Placement& e : a_placements) a(e.row, e.column) = get(e.parameter);
   a(u, theta) = -g;
   a(u, a_s) = -g;
-  a(v, v) = get("Y_v");
   a(v, phi) = g;
   a(v, b_s) = g;
-  a(w, w) = get("Z_w");
-  a(w, a_s) = get("Z_a");
-  a(w, b_s) = get("Z_b");
-  a(w, r) = get("Z_r");
   a(theta, q) = 1.0;
   a(phi, p) = 1.0;
   // The paper's printed 1 in the q column of the q-dot and p-dot rows is read
   // as a typesetting error (DEFINITION.md section 1): those entries stay 0.
-  a(q, u) = get("M_u");
-  a(q, v) = get("M_v");
-  a(q, a_s) = get("M_a");
-  a(p, u) = get("L_u");
-  a(p, v) = get("L_v");
-  a(p, b_s) = get("L_b");
   a(a_s, q) = -1.0;
   a(a_s, a_s) = -1.0 / get("tau");
-  a(a_s, b_s) = get("A_b");
   a(b_s, p) = -1.0;
-  a(b_s, a_s) = get("B_a");
   a(b_s, b_s) = -1.0 / get("tau");
-  a(r, v) = get("N_v");
-  a(r, p) = get("N_p");
-  a(r, r) = get("N_r");
   a(psi, r) = 1.0;
   return a;
 }
 
 Model::InputMatrix Model::b_matrix() const {
   InputMatrix b = InputMatrix::Zero();
-  b(w, col) = get("Z_col");
-  b(a_s, lat) = get("A_lat");
-  b(a_s, lon) = get("A_lon");
-  b(b_s, lat) = get("B_lat");
-  b(b_s, lon) = get("B_lon");
-  b(r, col) = get("N_col");
-  b(r, ped) = get("N_ped");
+  for (const Placement& e : b_placements) b(e.row, e.column) = get(e.parameter);
   return b;
 }
 

@@ -201,30 +201,25 @@ LqiPlant plant_from_json(const json& document, const std::string& origin) {
                                         : "z" + std::to_string(g + 1);
     if (!group_names.insert(group.name).second)
       w.fail(path + "/name", "duplicate group name \"" + group.name + "\"");
-    if (entry.contains("states")) {
-      const auto list = names(w, entry.at("states"), path + "/states", true);
+    // The group's states or inputs (`key`), each in one group at most.
+    const auto take = [&](const char* key, const std::vector<std::string>& known, const char* kind,
+                          std::vector<int>& owners, std::vector<int>& members) {
+      if (!entry.contains(key)) return;
+      const std::string list_path = path + "/" + key;
+      const auto list = names(w, entry.at(key), list_path, true);
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const auto item = path + "/states/" + std::to_string(i);
-        const int s = index_in(w, plant.augmented_states, list[i], item, "state");
-        auto& owner = state_owner[static_cast<std::size_t>(s)];
+        const auto item = list_path + "/" + std::to_string(i);
+        const int k = index_in(w, known, list[i], item, kind);
+        auto& owner = owners[static_cast<std::size_t>(k)];
         if (owner >= 0)
-          w.fail(item, "state \"" + list[i] + "\" is already in group " + std::to_string(owner));
+          w.fail(item, std::string(kind) + " \"" + list[i] + "\" is already in group " +
+                           std::to_string(owner));
         owner = static_cast<int>(g);
-        group.states.push_back(s);
+        members.push_back(k);
       }
-    }
-    if (entry.contains("inputs")) {
-      const auto list = names(w, entry.at("inputs"), path + "/inputs", true);
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const auto item = path + "/inputs/" + std::to_string(i);
-        const int u = index_in(w, plant.inputs, list[i], item, "input");
-        auto& owner = input_owner[static_cast<std::size_t>(u)];
-        if (owner >= 0)
-          w.fail(item, "input \"" + list[i] + "\" is already in group " + std::to_string(owner));
-        owner = static_cast<int>(g);
-        group.inputs.push_back(u);
-      }
-    }
+    };
+    take("states", plant.augmented_states, "state", state_owner, group.states);
+    take("inputs", plant.inputs, "input", input_owner, group.inputs);
     if (group.states.empty() && group.inputs.empty())
       w.fail(path, "a group needs at least one state or input");
     if (entry.contains("bounds")) {
