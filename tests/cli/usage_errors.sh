@@ -160,15 +160,19 @@ if "$bin" sysid generate --records 1 --duration 20 --out "$work/gen" >/dev/null 
     echo "FAIL: a failed design's max_real_eig: $(head -c 300 "$work/fail.err")"
     failures=$((failures + 1))
   fi
-  # A model write that fails after the identification prints the model (exit 1):
-  # --out names a directory, which passes the early check but not the rename.
+  # --out naming a folder is refused before the identification starts.
   mkdir -p "$work/model-dir"
+  expect 2 "is a folder, not a file" sysid identify --records "$work/gen" --out "$work/model-dir"
+  # A model write that fails after the identification prints the model (exit 1):
+  # a folder where the model's temporary file goes passes the early check of
+  # --out (a writable file name) but not the write.
+  mkdir -p "$work/wf-model.json.tmp"
   "$bin" sysid identify --records "$work/gen" --submodels attitude --budget 100 --lm-iterations 3 \
-    --out "$work/model-dir" >"$work/wf.out" 2>"$work/wf.err"
+    --out "$work/wf-model.json" >"$work/wf.out" 2>"$work/wf.err"
   status=$?
   if [[ $status -ne 1 ]] ||
     ! python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["model_file"] is None and d["write_error"] and d["model"]["parameters"]' "$work/wf.out" ||
-    [[ -e "$work/model-dir.tmp" ]]; then
+    [[ -e "$work/wf-model.json" ]]; then
     echo "FAIL: sysid identify with a failing write -> exit $status: $(head -c 300 "$work/wf.err")"
     failures=$((failures + 1))
   else
