@@ -36,9 +36,10 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   double mu_cr = 0.5, mu_f = 0.5;
   Population trials(d, np);
   Eigen::VectorXd trial_values, cr_used(np), f_used(np);
+  std::vector<Eigen::Index> order;
 
   while (!evaluator.should_stop()) {
-    const std::vector<Eigen::Index> order = ranked(values);
+    rank_top(values, top, order);
     for (Eigen::Index i = 0; i < np; ++i) {
       const double cr = draw_crossover_rate(rng, mu_cr);
       const double f = draw_scale_factor(rng, mu_f);

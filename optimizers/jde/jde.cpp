@@ -4,6 +4,7 @@
 
 #include "optbench/core/errors.hpp"
 #include "optbench/optimizers/common.hpp"
+#include "optbench/optimizers/de/pbest.hpp"
 
 namespace optbench {
 namespace {
@@ -15,7 +16,12 @@ constexpr double kRestartSpread = 1e-12;
 void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const Bounds& bounds = evaluator.bounds();
   const Eigen::Index d = bounds.dimension();
-  const Eigen::Index np = params.integer("population");
+  Eigen::Index np = params.integer("population");
+  const long reductions = params.integer("reductions");
+  // The run's whole evaluation budget, split into reductions + 1 equal stages.
+  const double budget = static_cast<double>(evaluator.evaluations()) +
+                        static_cast<double>(evaluator.remaining());
+  long stage = 0;
   const double tau1 = params.real("tau1"), tau2 = params.real("tau2");
   const double f_lower = params.real("F_lower"), f_upper = params.real("F_upper");
 
@@ -48,15 +54,12 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       const Eigen::Index r2 = distinct_index(rng, np, i, r1);
       const Eigen::Index r3 = distinct_index(rng, np, i, r1, r2);
       const Eigen::Index jrand = rng.index(d);
-      for (Eigen::Index j = 0; j < d; ++j) {
-        const double xi = pop(j, i);
-        if (j == jrand || rng.uniform() < cr) {
-          const double v = pop(j, r1) + f * (pop(j, r2) - pop(j, r3));
-          trials(j, i) = midpoint_repair(v, xi, bounds.lower(j), bounds.upper(j));
-        } else {
-          trials(j, i) = xi;
-        }
-      }
+      const double* x1 = pop.col(r1).data();
+      const double* x2 = pop.col(r2).data();
+      const double* x3 = pop.col(r3).data();
+      binomial_crossover(
+          pop.col(i).data(), d, jrand, cr, bounds, rng,
+          [&](Eigen::Index j) { return x1[j] + f * (x2[j] - x3[j]); }, trials.col(i).data());
     }
     evaluator.evaluate(trials, trial_values);
     if (evaluator.should_stop()) break;
@@ -65,6 +68,32 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       cr_of(i) = cr_new(i);
     });
     evaluator.end_iteration();
+    // dynNP-jDE (Brest & Maucec 2008): after each of the reductions + 1
+    // equal shares of the budget but the last, the population halves, member
+    // i keeping the better of i and i + NP/2 with its F_i, CR_i (the middle
+    // member of an odd population stays); never below 4 members.
+    if (stage < reductions && np >= 8 &&
+        static_cast<double>(evaluator.evaluations()) >=
+            budget * static_cast<double>(stage + 1) / static_cast<double>(reductions + 1)) {
+      ++stage;
+      const Eigen::Index half = (np + 1) / 2;
+      for (Eigen::Index i = 0; i + half < np; ++i) {
+        if (values(i + half) < values(i)) {
+          pop.col(i) = pop.col(i + half);
+          values(i) = values(i + half);
+          f_of(i) = f_of(i + half);
+          cr_of(i) = cr_of(i + half);
+        }
+      }
+      np = half;
+      pop.conservativeResize(Eigen::NoChange, np);
+      trials.conservativeResize(Eigen::NoChange, np);
+      values.conservativeResize(np);
+      f_of.conservativeResize(np);
+      cr_of.conservativeResize(np);
+      f_new.conservativeResize(np);
+      cr_new.conservativeResize(np);
+    }
     // A population whose values all lie within kRestartSpread of each other
     // has converged (DE/rand/1 then only recombines near-copies): restart.
     if (restarts && values.maxCoeff() - values.minCoeff() <= kRestartSpread &&
@@ -87,6 +116,9 @@ RegistryEntry<Optimizer> jde_optimizer_entry() {
         ParameterSpec::real("F_upper", 0.9, 0.0, 2.0, "F_u: a redrawn F is F_l + rand * F_u"),
         ParameterSpec::real("F_init", 0.5, 0.0, 2.0, "initial F of every individual"),
         ParameterSpec::real("CR_init", 0.9, 0.0, 1.0, "initial CR of every individual"),
+        ParameterSpec::integer("reductions", 0, 0, 20,
+                               "dynNP-jDE: halvings of the population, at equal shares of the "
+                               "budget (0: none, the paper's jDE)"),
         ParameterSpec::choice("restarts", {"on", "off"},
                               "restart from a new uniform population once all values lie "
                               "within 1e-12 of each other"),

@@ -24,6 +24,15 @@
 // run restarts from a new uniform population with F_i, CR_i at their initial
 // values, so the rest of the budget is not spent recombining near-copies
 // (pagmo2's sade, given ftol, returns there and the comparison restarts it).
+// Population size reduction (option "reductions" = R, default 0 = off):
+// dynNP-jDE (Brest & Maucec, "Population size reduction for the differential
+// evolution algorithm", Applied Intelligence 29(3):228-247, 2008) splits the
+// budget into R + 1 equal shares and halves NP after each share but the last,
+// member i becoming the better of members i and i + NP/2 (with its F, CR);
+// the budget is the run's (evaluations spent + Evaluator::remaining() at the
+// start). Not the default: at the comparison's budgets (R = 2, NP 80 -> 20)
+// it loses to pagmo2's de1220 on 3 BBOB functions instead of 5 but misses
+// the helicopter bar (results/optimizer-quality.md).
 // Out-of-box components go to the parent midpoint (Price, Storn & Lampinen
 // 2005, as in `de`; the paper does not state its rule).
 // One generation is one batch of NP trials.

@@ -64,17 +64,20 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   DeArchive archive(d, archive_capacity(n_init));
   std::vector<double> m_cr(h, 0.5), m_f(h, 0.5);
   std::size_t k = 0;
-  Population trials;
+  Population trials(d, n_init);
   Eigen::VectorXd trial_values;
   Eigen::VectorXd cr_used, f_used;
   std::vector<double> s_cr, s_f, s_delta;
+  std::vector<Eigen::Index> order;
+  std::vector<char> keep;
 
   while (!evaluator.should_stop()) {
     const Eigen::Index np = pop.cols();
-    const std::vector<Eigen::Index> order = ranked(values);
     const Eigen::Index top = std::clamp<Eigen::Index>(
         static_cast<Eigen::Index>(std::lround(p * static_cast<double>(np))), 2, np);
-    trials.resize(d, np);
+    rank_top(values, top, order);
+    // Same row count, fewer columns: a reallocation in place, no new block.
+    trials.conservativeResize(d, np);
     cr_used.resize(np);
     f_used.resize(np);
     for (Eigen::Index i = 0; i < np; ++i) {
@@ -109,7 +112,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       k = (k + 1) % h;
     }
 
-    // Linear population size reduction: drop the worst, keep the others in order.
+    // Linear population size reduction: drop the worst.
     const double nfe = static_cast<double>(evaluator.evaluations()) - nfe0;
     const double span = max_nfe - nfe0;
     const double planned =
@@ -118,9 +121,11 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     const Eigen::Index next_np =
         std::clamp<Eigen::Index>(static_cast<Eigen::Index>(std::lround(planned)), n_min, np);
     if (next_np < np) {
-      const std::vector<Eigen::Index> by_value = ranked(values);
-      std::vector<char> keep(static_cast<std::size_t>(np), 0);
-      for (Eigen::Index r = 0; r < next_np; ++r) keep[static_cast<std::size_t>(by_value[static_cast<std::size_t>(r)])] = 1;
+      // Drop the np - next_np worst (by value, then index), keeping the
+      // others in order.
+      rank_worst(values, np - next_np, order);
+      keep.assign(static_cast<std::size_t>(np), 1);
+      for (const Eigen::Index i : order) keep[static_cast<std::size_t>(i)] = 0;
       Eigen::Index w = 0;
       for (Eigen::Index i = 0; i < np; ++i) {
         if (!keep[static_cast<std::size_t>(i)]) continue;
