@@ -71,8 +71,10 @@ inline double tan_pi(double t) {
   const double z = x * x;
   const double p = 2027025.0 + z * (-270270.0 + z * (6930.0 + z * -36.0));
   const double q = 2027025.0 + z * (-945945.0 + z * (51975.0 + z * (-630.0 + z)));
-  const double tan_x = x * p / q;
-  return std::copysign(outer ? 1.0 / tan_x : tan_x, t);
+  // tan x = x p / q; its reciprocal q / (x p): one division either way, and
+  // a selection instead of a branch that would go either way half the time.
+  const double xp = x * p;
+  return std::copysign(outer ? q / xp : xp / q, t);
 }
 
 // Cauchy variate with location `loc` and scale `scale` by inversion of the
@@ -103,13 +105,12 @@ inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jra
                                const Bounds& bounds, Rng& rng, Mutant&& mutant, double* out) {
   constexpr Eigen::Index kBlock = 64;
   double u[kBlock];
-  Rng local = rng;  // the stream in registers, not written back on every draw
   const double* lo = bounds.lower.data();
   const double* hi = bounds.upper.data();
   for (Eigen::Index first = 0; first < d; first += kBlock) {
     const Eigen::Index n = std::min(kBlock, d - first);
     // -1 < cr for every cr in [0, 1]: component jrand always takes the mutant.
-    for (Eigen::Index k = 0; k < n; ++k) u[k] = first + k == jrand ? -1.0 : local.uniform();
+    for (Eigen::Index k = 0; k < n; ++k) u[k] = first + k == jrand ? -1.0 : rng.uniform();
     for (Eigen::Index k = 0; k < n; ++k) {
       const Eigen::Index j = first + k;
       const double xj = x[j];
@@ -119,7 +120,6 @@ inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jra
       out[j] = u[k] < cr ? repaired : xj;
     }
   }
-  rng = local;
 }
 
 // Writes into `trial` u = binomial crossover of x_i with

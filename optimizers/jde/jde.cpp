@@ -1,5 +1,8 @@
 #include "optbench/optimizers/jde/jde.hpp"
 
+#include <cmath>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
@@ -13,6 +16,16 @@ namespace {
 // TolFun (Hansen 2016, Appendix B.3), as in cmaes.
 constexpr double kRestartSpread = 1e-12;
 
+// F_lower and F_upper: -1 (derived) or a value >= 0.
+void configure(Parameters& params) {
+  for (const char* key : {"F_lower", "F_upper"}) {
+    const double v = params.real(key);
+    if (v < 0.0 && v != -1.0)
+      throw ConfigError(std::string("jde.") + key + " = " + std::to_string(v) +
+                        " must be -1 (derived) or >= 0");
+  }
+}
+
 void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const Bounds& bounds = evaluator.bounds();
   const Eigen::Index d = bounds.dimension();
@@ -23,7 +36,16 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
                         static_cast<double>(evaluator.remaining());
   long stage = 0;
   const double tau1 = params.real("tau1"), tau2 = params.real("tau2");
-  const double f_lower = params.real("F_lower"), f_upper = params.real("F_upper");
+  // F_l and F_u as given, or (-1) F_l = sqrt(1 / NP), Zaharie's critical F
+  // for CR = 0 (the largest over CR in [0, 1]), and F_u = 1 - F_l, so that a
+  // redrawn F lies in [F_l, 1] as in the paper; followed when NP halves.
+  const double f_lower_given = params.real("F_lower"), f_upper_given = params.real("F_upper");
+  double f_lower = 0.0, f_upper = 0.0;
+  auto set_f_range = [&] {
+    f_lower = f_lower_given >= 0.0 ? f_lower_given : std::sqrt(1.0 / static_cast<double>(np));
+    f_upper = f_upper_given >= 0.0 ? f_upper_given : 1.0 - f_lower;
+  };
+  set_f_range();
 
   const bool restarts = params.choice("restarts") == "on";
 
@@ -86,6 +108,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
         }
       }
       np = half;
+      set_f_range();
       pop.conservativeResize(Eigen::NoChange, np);
       trials.conservativeResize(Eigen::NoChange, np);
       values.conservativeResize(np);
@@ -112,8 +135,12 @@ RegistryEntry<Optimizer> jde_optimizer_entry() {
         ParameterSpec::integer("population", 20, 4, 1000000, "NP, vectors per generation"),
         ParameterSpec::real("tau1", 0.1, 0.0, 1.0, "probability of redrawing F"),
         ParameterSpec::real("tau2", 0.1, 0.0, 1.0, "probability of redrawing CR"),
-        ParameterSpec::real("F_lower", 0.1, 0.0, 2.0, "F_l: a redrawn F is F_l + rand * F_u"),
-        ParameterSpec::real("F_upper", 0.9, 0.0, 2.0, "F_u: a redrawn F is F_l + rand * F_u"),
+        ParameterSpec::real("F_lower", -1.0, -1.0, 2.0,
+                            "F_l: a redrawn F is F_l + rand * F_u; -1 means sqrt(1/NP), "
+                            "Zaharie's critical F (the paper: 0.1)"),
+        ParameterSpec::real("F_upper", -1.0, -1.0, 2.0,
+                            "F_u: a redrawn F is F_l + rand * F_u; -1 means 1 - F_l (the "
+                            "paper: 0.9)"),
         ParameterSpec::real("F_init", 0.5, 0.0, 2.0, "initial F of every individual"),
         ParameterSpec::real("CR_init", 0.9, 0.0, 1.0, "initial CR of every individual"),
         ParameterSpec::integer("reductions", 0, 0, 20,
@@ -123,7 +150,7 @@ RegistryEntry<Optimizer> jde_optimizer_entry() {
                               "restart from a new uniform population once all values lie "
                               "within 1e-12 of each other"),
       },
-      {}, run});
+      configure, run});
 }
 
 }  // namespace optbench

@@ -214,6 +214,8 @@ TEST(DeFamily, ParametersAreValidated) {
   EXPECT_THROW((void)optimizer_registry().make("jade", {{"population", 3}}), ConfigError);
   EXPECT_THROW((void)optimizer_registry().make("jde", {{"tau1", 1.5}}), ConfigError);
   EXPECT_THROW((void)optimizer_registry().make("jde", {{"reductions", -1}}), ConfigError);
+  EXPECT_THROW((void)optimizer_registry().make("jde", {{"F_lower", -0.5}}), ConfigError);
+  EXPECT_NO_THROW((void)optimizer_registry().make("jde", {{"F_lower", 0.1}, {"F_upper", 0.9}}));
   EXPECT_THROW((void)optimizer_registry().make("de", {{"strategy", "rand2bin"}}), ConfigError);
 }
 
