@@ -16,7 +16,11 @@
 // optbench / pagmo ratios).
 //
 // Run: build/quality/bench/bench_overhead_vs_pagmo --benchmark_repetitions=3
+//        --benchmark_enable_random_interleaving=true
 //        --benchmark_report_aggregates_only=true
+//        --benchmark_out=FILE.json --benchmark_out_format=json
+// (random interleaving runs the repetitions of all benchmarks in a shuffled
+// order, so a change in the machine's load falls on both sides of a pair).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
