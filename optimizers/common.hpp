@@ -62,12 +62,6 @@ void select_not_worse(Population& pop, Eigen::VectorXd& values, const Population
   }
 }
 
-// Cauchy variate with location `loc` and scale `scale`, by inversion of the
-// distribution function (one uniform draw).
-inline double cauchy(Rng& rng, double loc, double scale) {
-  return loc + scale * std::tan(3.14159265358979323846 * (rng.uniform() - 0.5));
-}
-
 // A "population" parameter where 0 means a size derived from the dimension:
 // any other value below `minimum` is a ConfigError naming the optimiser, the
 // value and `why` the minimum is needed.

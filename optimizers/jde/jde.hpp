@@ -46,9 +46,10 @@
 // budget into R + 1 equal shares and halves NP after each share but the last,
 // member i becoming the better of members i and i + NP/2 (with its F, CR);
 // the budget is the run's (evaluations spent + Evaluator::remaining() at the
-// start). Not the default: at the comparison's budgets (R = 2, NP 80 -> 20)
-// it loses to pagmo2's de1220 on 3 BBOB functions instead of 5 but misses
-// the helicopter bar (results/optimizer-quality.md).
+// start); F_l = sqrt(1 / NP) follows the halved NP. Not the default: at the
+// comparison's budgets (R = 2, NP 80 -> 20, measured with the paper's F
+// range) it lost to pagmo2's de1220 on 3 BBOB functions instead of 5 but
+// missed the helicopter bar (results/optimizer-quality.md).
 // Out-of-box components go to the parent midpoint (Price, Storn & Lampinen
 // 2005, as in `de`; the paper does not state its rule).
 // One generation is one batch of NP trials.
