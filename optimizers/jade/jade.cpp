@@ -38,7 +38,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   Eigen::VectorXd trial_values, cr_used(np), f_used(np);
   std::vector<Eigen::Index> order;
 
-  const auto propose = [&] {
+  while (!evaluator.should_stop()) {
     rank_top(values, top, order);
     for (Eigen::Index i = 0; i < np; ++i) {
       const double cr = draw_crossover_rate(rng, mu_cr);
@@ -47,8 +47,9 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       f_used(i) = f;
       current_to_pbest_bin(pop, &archive, i, order, top, f, cr, bounds, rng, trials.col(i));
     }
-  };
-  const auto select = [&] {
+    evaluator.evaluate(trials, trial_values);
+    if (evaluator.should_stop()) break;
+
     double sum_cr = 0.0, sum_f = 0.0, sum_f2 = 0.0;
     long successes = 0;
     for (Eigen::Index i = 0; i < np; ++i) {
@@ -66,8 +67,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       mu_cr = (1.0 - c) * mu_cr + c * sum_cr / static_cast<double>(successes);
       mu_f = (1.0 - c) * mu_f + c * sum_f2 / sum_f;
     }
-  };
-  evolve_generations(evaluator, trials, trial_values, propose, select);
+    evaluator.end_iteration();
+  }
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   std::vector<Eigen::Index> order;
   std::vector<char> keep;
 
-  const auto propose = [&] {
+  while (!evaluator.should_stop()) {
     const Eigen::Index np = pop.cols();
     const Eigen::Index top = std::clamp<Eigen::Index>(
         static_cast<Eigen::Index>(std::lround(p * static_cast<double>(np))), 2, np);
@@ -88,9 +88,9 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       f_used(i) = f;
       current_to_pbest_bin(pop, &archive, i, order, top, f, cr, bounds, rng, trials.col(i));
     }
-  };
-  const auto select = [&] {
-    const Eigen::Index np = pop.cols();
+    evaluator.evaluate(trials, trial_values);
+    if (evaluator.should_stop()) break;
+
     s_cr.clear(), s_f.clear(), s_delta.clear();
     for (Eigen::Index i = 0; i < np; ++i) {
       if (trial_values(i) < values(i)) {
@@ -139,8 +139,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       values.conservativeResize(next_np);
       archive.shrink(archive_capacity(next_np), rng);
     }
-  };
-  evolve_generations(evaluator, trials, trial_values, propose, select);
+    evaluator.end_iteration();
+  }
 }
 
 }  // namespace
