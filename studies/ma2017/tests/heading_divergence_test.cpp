@@ -40,12 +40,11 @@ struct FlightSummary {
 FlightSummary fly_summary(const std::array<double, 8>& z, bool linearised_rotation,
                           std::uint64_t seed, bool noise) {
   const Design d = design_lqg(mettler_r50(), Weights::from_exponents(z), rho);
-  FlightConditions c;
-  c.seed = seed;
-  c.noise = noise;
-  c.gust = false;
-  c.kinematics_at_reference_heading = linearised_rotation;
-  c.conversion_at_reference_heading = linearised_rotation;
+  const FlightConditions c{.seed = seed,
+                           .noise = noise,
+                           .gust = false,
+                           .kinematics_at_reference_heading = linearised_rotation,
+                           .conversion_at_reference_heading = linearised_rotation};
   const FlightLog log = fly(mettler_r50(), d, paper_mission(), c);
   FlightSummary s;
   bool diverging = false;
