@@ -37,9 +37,28 @@ include(cmake/simd.cmake)
 option(OPTBENCH_CCACHE "Compile through ccache when it is installed" ON)
 find_program(OPTBENCH_CCACHE_PROGRAM ccache)
 if(OPTBENCH_CCACHE AND OPTBENCH_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # pch_defines,time_macros: what ccache needs to cache compiles that use a
+  # precompiled header (cmake/pch.cmake).
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
-    CCACHE_NOHASHDIR=1 ${OPTBENCH_CCACHE_PROGRAM})
+    CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros ${OPTBENCH_CCACHE_PROGRAM})
 endif()
+
+# Unity (jumbo) build: each target's sources are compiled in batches of
+# OPTBENCH_UNITY_BATCH files, one translation unit per batch, so the heavy
+# headers every file includes (nlohmann/json, Eigen, GoogleTest, CLI11) are
+# parsed, and their inline functions instantiated and optimised, once per
+# batch instead of once per file (results/build.md). The translation units
+# that instantiate the numerical kernels of control/detail/kernels.hpp stay
+# on their own (SKIP_UNITY_BUILD_INCLUSION where they are listed): they are
+# the longest compiles, so alone they spread over the cores, and their code
+# is generated exactly as without unity. OPTBENCH_UNITY=OFF for one
+# translation unit per file (e.g. to check that each file includes what it
+# uses).
+option(OPTBENCH_UNITY "Unity build: compile each target's sources in batches" ON)
+set(OPTBENCH_UNITY_BATCH 8 CACHE STRING "Source files per unity translation unit")
+set(CMAKE_UNITY_BUILD ${OPTBENCH_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE ${OPTBENCH_UNITY_BATCH})
+include(cmake/pch.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -116,3 +135,4 @@ if(OPTBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+optbench_precompile_headers()

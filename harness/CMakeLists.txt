@@ -60,3 +60,18 @@ if(NOT OPTBENCH_MPI STREQUAL OFF)
     message(STATUS "optbench: MPI back-end off (no MPI C library found)")
   endif()
 endif()
+# Eigen's eigenvalue solvers (controller_report.cpp) and the commit read at
+# build time (regenerated on every commit: a small translation unit of its own).
+set_source_files_properties(controller_report.cpp ${OPTBENCH_VERSION_SOURCE}
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# export_coco.cpp and export_ioh.cpp each define safe() in an anonymous
+# namespace: the former is compiled on its own.
+set_source_files_properties(export_coco.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# GCC's -Wsubobject-linkage fires when a class with linkage has a member of
+# an anonymous-namespace type and is defined in a file other than the main
+# file, which is meant to catch such types in headers. In a unity batch every
+# source file is an included file, so job_list.cpp's RecordWriter::State
+# (a member of its file-local Progress type, correct in a .cpp) is reported.
+if(OPTBENCH_UNITY AND CMAKE_CXX_COMPILER_ID STREQUAL GNU)
+  target_compile_options(optbench_harness PRIVATE -Wno-subobject-linkage)
+endif()

@@ -6,7 +6,8 @@
 #   OPTBENCH_COMPILE_LOG=$PWD/build/NAME/compile-times.tsv cmake --build build/NAME -j2
 # Each compile appends "wall_s<TAB>user_s<TAB>sys_s<TAB>max_rss_kB<TAB>object" to
 # $OPTBENCH_COMPILE_LOG (default: compile-times.tsv in the working directory).
-# Needs GNU time (/usr/bin/time).
+# Needs GNU time (/usr/bin/time). A failed compile is logged like the others
+# (-q: without GNU time's extra "Command exited" line).
 log=${OPTBENCH_COMPILE_LOG:-compile-times.tsv}
 object=unknown
 prev=
@@ -14,4 +15,4 @@ for arg in "$@"; do
   if [ "$prev" = "-o" ]; then object=$arg; fi
   prev=$arg
 done
-exec /usr/bin/time -a -o "$log" -f "%e	%U	%S	%M	$object" "$@"
+exec /usr/bin/time -q -a -o "$log" -f "%e	%U	%S	%M	$object" "$@"

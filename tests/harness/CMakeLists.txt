@@ -42,3 +42,8 @@ optbench_test(run_record_tests LINK optbench_harness SOURCES run_record_test.cpp
 optbench_test(record_cli_tests LINK optbench_harness SOURCES record_cli_test.cpp)
 add_dependencies(record_cli_tests optbench)
 target_compile_definitions(record_cli_tests PRIVATE OPTBENCH_BIN="$<TARGET_FILE:optbench>")
+# failed_run_test.cpp and distributed_test.cpp define helpers of the same
+# names as runner_test.cpp's (fresh_dir, results_of, quiet) in anonymous
+# namespaces: each is compiled on its own, outside the unity batch.
+set_source_files_properties(failed_run_test.cpp distributed_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
