@@ -22,3 +22,9 @@ if(OPTBENCH_FUZZ)
     target_link_options(fuzz_${entry} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+# Without the precompiled header (and so outside a unity batch, whose file
+# would include it): compiled with it, GCC 12 inlines libstdc++'s std::string
+# operator+ of a literal and a temporary differently and reports the
+# -Wstringop-overflow false positive described in control/CMakeLists.txt.
+set_source_files_properties(fuzz_entries.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+  SKIP_UNITY_BUILD_INCLUSION ON)
