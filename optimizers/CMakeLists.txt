@@ -12,8 +12,6 @@ add_library(optbench_optimizers STATIC
   registry.cpp)
 add_library(optbench::optimizers ALIAS optbench_optimizers)
 target_link_libraries(optbench_optimizers PUBLIC optbench_core PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
-# Eigen's symmetric eigenvalue solver: a translation unit of its own.
-set_source_files_properties(cmaes/cmaes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Each optimiser's file names its steps configure() and run() in an anonymous
 # namespace: one translation unit per file, no unity batches.
 set_target_properties(optbench_optimizers PROPERTIES UNITY_BUILD OFF)
