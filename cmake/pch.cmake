@@ -31,12 +31,13 @@ set(OPTBENCH_PCH_HEADERS
   <optional> <sstream> <stdexcept> <string> <vector>
   <Eigen/Core> <nlohmann/json.hpp>)
 
-# Every target defined in directory `dir` and below.
-function(_optbench_targets_below dir out)
+# Every target defined in directory `dir` and below (also used by
+# python/CMakeLists.txt).
+function(optbench_targets_below dir out)
   get_property(found DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
   foreach(sub IN LISTS subdirs)
-    _optbench_targets_below(${sub} more)
+    optbench_targets_below(${sub} more)
     list(APPEND found ${more})
   endforeach()
   set(${out} ${found} PARENT_SCOPE)
@@ -53,7 +54,7 @@ function(optbench_precompile_headers)
     set(test_host bbob_tests)
     target_precompile_headers(${test_host} PRIVATE ${OPTBENCH_PCH_HEADERS} <gtest/gtest.h>)
   endif()
-  _optbench_targets_below(${PROJECT_SOURCE_DIR} targets)
+  optbench_targets_below(${PROJECT_SOURCE_DIR} targets)
   foreach(target IN LISTS targets)
     if(target MATCHES "^(optbench_core|_optbench)$" OR target STREQUAL test_host)
       continue()
