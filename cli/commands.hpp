@@ -29,7 +29,9 @@ using AddCommand = void (*)(CLI::App& app, Dispatch& dispatch);
 
 // A sub-command NAME of `parent`, and the options its flags write into and
 // its action reads (shared: the action outlives the parser's setup):
-//   const auto [cmd, opts] = add_command<RunOptions>(app, "run", "...");
+//   const auto run = add_command<RunOptions>(app, "run", "...");  // run.first, run.second
+// (a pair, not a structured binding: clang 14, the sanitizer stage's compiler,
+// cannot capture structured bindings in the lambdas the commands use)
 CLI::App* add_subcommand_to(CLI::App& parent, const std::string& name,
                             const std::string& description);
 template <class Options>

@@ -127,8 +127,10 @@ int evaluate(const EvaluateOptions& o, nlohmann::json options) {
 }  // namespace
 
 void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
-  const auto [cmd, opts] = add_command<EvaluateOptions>(
+  const auto cmd_and_options = add_command<EvaluateOptions>(
       app, "evaluate", "Evaluate one candidate: f and the problem's details (helicopter: the design)");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (default helicopter)");
   auto* x_option = cmd->add_option("--x", opts->x, "decision vector, comma separated (z1,...,z8)");
   auto* weights_option = cmd->add_option("--weights", opts->weights,

@@ -68,8 +68,10 @@ class InterruptAndProgress final : public Observer {
 }  // namespace
 
 void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
-  const auto [cmd, opts] =
+  const auto cmd_and_options =
       add_command<OptimizeOptions>(app, "optimize", "One seeded run of one optimiser on one problem");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (see `optbench list`)");
   cmd->add_option("--optimizer", opts->optimizer, "optimiser name (see `optbench list`)");
   cmd->add_option("--params", opts->optimizer_options, "optimiser parameters as JSON");

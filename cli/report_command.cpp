@@ -74,8 +74,10 @@ void add_report_command(CLI::App& app, Dispatch& dispatch) {
     bool no_plots = false;
     bool no_strict = false;
   };
-  const auto [cmd, opts] = add_command<Options>(
+  const auto cmd_and_options = add_command<Options>(
       app, "report", "Statistics (stats.json), figures (figures/*.png, *.svg) and DIR/report.md");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   cmd->add_option("dir", opts->dir, "results directory of `optbench run`")->required();
   cmd->add_flag("--no-plots", opts->no_plots, "skip the figures (no Python needed)");
   cmd->add_flag("--no-strict", opts->no_strict,

@@ -59,8 +59,10 @@ int report(const RunOptions& o, const RunnerSummary& s) {
 }  // namespace
 
 void add_run_command(CLI::App& app, Dispatch& dispatch) {
-  const auto [cmd, opts] = add_command<RunOptions>(
+  const auto cmd_and_options = add_command<RunOptions>(
       app, "run", "Run a benchmark suite (JSON file) and write one result file per run under DIR/runs/");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   cmd->add_option("suite", opts->suite, "suite file (see harness/README.md)")->required();
   cmd->add_option("--out", opts->out, "results directory")->required();
   // A named range: CLI::NonNegativeNumber's message would print the upper

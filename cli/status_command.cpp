@@ -92,10 +92,12 @@ int show_status(const StatusOptions& o) {
 }  // namespace
 
 void add_status_command(CLI::App& app, Dispatch& dispatch) {
-  const auto [cmd, opts] = add_command<StatusOptions>(
+  const auto cmd_and_options = add_command<StatusOptions>(
       app, "status",
       "Show which runs of a results directory are complete, missing or failed (exit 0 when all are "
       "complete)");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   cmd->add_option("dir", opts->dir, "results directory (holds suite.json)")->required();
   cmd->add_option("--suite", opts->suite, "also say whether this suite file matches the directory");
   cmd->add_option("--list", opts->list, "list at most N incomplete runs")->capture_default_str();

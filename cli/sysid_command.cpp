@@ -373,9 +373,11 @@ void add_passes_option(CLI::App* command, int& passes) {
 void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   auto* sysid = add_command_group(app, "sysid", "System identification from hover flight records");
 
-  const auto [gen, g] = add_sysid_subcommand(*sysid, dispatch, "generate",
+  const auto gen_and_options = add_sysid_subcommand(*sysid, dispatch, "generate",
                                              "Simulate hover flight records from a model",
                                              "no records written", run_generate);
+  CLI::App* const gen = gen_and_options.first;
+  const auto g = gen_and_options.second;
   gen->add_option("--model", g->model_file, "heli model file (default: built-in Mettler R-50)");
   gen->add_option("--out", g->out_dir, "output directory")->required();
   gen->add_option("--records", g->generator.records, "number of records (1..20)");
@@ -387,9 +389,11 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   gen->add_option("--excitation", g->generator.excitation, "excitation amplitude multiplier");
   gen->add_option("--rate", g->generator.rate, "sample rate in Hz");
 
-  const auto [id, i] = add_sysid_subcommand(*sysid, dispatch, "identify",
+  const auto id_and_options = add_sysid_subcommand(*sysid, dispatch, "identify",
                                              "Identify the model's parameters from records",
                                              "no model written", run_identify);
+  CLI::App* const id = id_and_options.first;
+  const auto i = id_and_options.second;
   add_records_option(id, i->records);
   id->add_option("--out", i->out_model, "model file to write (heli format)")->required();
   id->add_option("--prior", i->prior_file, "model file for parameters not identified");
@@ -404,9 +408,11 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   id->add_option("--refine-cost", i->refine_cost, "oe or pem, for Levenberg-Marquardt");
   id->add_option("--lm-iterations", i->lm_iterations, "LM iteration limit")->check(CLI::Range(0, 10000));
 
-  const auto [val, v] = add_sysid_subcommand(*sysid, dispatch, "validate",
+  const auto val_and_options = add_sysid_subcommand(*sysid, dispatch, "validate",
                                              "Fit of a model's simulated responses to records",
                                              "no result printed", run_validate);
+  CLI::App* const val = val_and_options.first;
+  const auto v = val_and_options.second;
   val->add_option("--model", v->model_file, "heli model file")->required();
   add_records_option(val, v->records);
   add_true_model_option(val, v->true_model_file);

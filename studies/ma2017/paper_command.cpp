@@ -363,8 +363,10 @@ int write_convergence(const ConvergenceOptions& o) {
 void add_paper_command(CLI::App& app, Dispatch& dispatch) {
   auto* cmd = add_command_group(app, "paper", "Data of the paper reproduction (results/paper)");
 
-  const auto [figures, fo] =
+  const auto figures_and_options =
       add_command<FiguresOptions>(*cmd, "figures", "Figs. 9-13 and margins for two weightings");
+  CLI::App* const figures = figures_and_options.first;
+  const auto fo = figures_and_options.second;
   figures->add_option("--model", fo->model_file, "model file; default: Mettler R-50");
   figures->add_option("--best", fo->best, "tuned z1..z8, spaces or commas")
       ->required()
@@ -394,8 +396,10 @@ void add_paper_command(CLI::App& app, Dispatch& dispatch) {
     return 0;
   });
 
-  const auto [conv, co] =
+  const auto conv_and_options =
       add_command<ConvergenceOptions>(*cmd, "convergence", "Fig. 8 data from a results directory");
+  CLI::App* const conv = conv_and_options.first;
+  const auto co = conv_and_options.second;
   conv->add_option("--runs", co->runs, "results directory of `optbench run`")->required();
   conv->add_option("--out", co->out, "output folder");
   on_chosen(conv, dispatch, [co] { return write_convergence(*co); });

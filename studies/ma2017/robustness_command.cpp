@@ -32,8 +32,10 @@ struct RobustnessOptions {
 }  // namespace
 
 void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
-  const auto [cmd, opts] = add_command<RobustnessOptions>(
+  const auto cmd_and_options = add_command<RobustnessOptions>(
       app, "robustness", "Margins at the plant input and a model-uncertainty Monte Carlo (JSON)");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto opts = cmd_and_options.second;
   cmd->add_option("--model", opts->model_file,
                   "helicopter model file (optbench-helicopter-model/1); default: Mettler R-50");
   cmd->add_option("--x", opts->z,
