@@ -17,7 +17,10 @@ cmake -S "$work/example" -B "$work/example/build" -DCMAKE_BUILD_TYPE=Release \
 cmake --build "$work/example/build" -j"$(nproc)" >/dev/null
 optbench=$prefix/bin/optbench
 # The plugin's entries are listed next to the built-in ones.
-"$optbench" --plugin "$work/example/build/libexample_plugin.so" list | grep -q "one-plus-one-es"
+# (Output captured first: `grep -q` closing the pipe early would give the
+# writer SIGPIPE, a failure under pipefail.)
+listed=$("$optbench" --plugin "$work/example/build/libexample_plugin.so" list)
+grep -q "one-plus-one-es" <<<"$listed"
 # The suite loads the plugin itself ("plugins", relative to the suite file).
 "$optbench" run "$work/example/suite.json" --out "$work/out" --quiet
 "$optbench" report "$work/out" --no-plots >/dev/null
@@ -31,5 +34,6 @@ for f in $(cd "$work/out/runs" && find . -name 'run-*.json'); do
 done
 # An installed report finds its script in PREFIX/share/optbench.
 test -f "$prefix/share/optbench/scripts/report.py"
-"$work/example/build/tune" | grep -q "one-plus-one-es: best"
+tuned=$("$work/example/build/tune")
+grep -q "one-plus-one-es: best" <<<"$tuned"
 echo "check_out_of_tree: installed package, plugin suite and own program all work"
