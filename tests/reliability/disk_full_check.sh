@@ -12,7 +12,7 @@
 set -euo pipefail
 optbench=$(realpath "${1:?usage: disk_full_check.sh PATH/TO/optbench}")
 [[ $(id -u) -eq 0 ]] || { echo "disk_full_check.sh: needs root (mount -t tmpfs)" >&2; exit 77; }
-work=$(mktemp -d /tmp/optbench-diskfull.XXXXXX)
+work=$(mktemp -d -t optbench-diskfull.XXXXXX)
 mnt=$work/mnt
 mkdir -p "$mnt"
 cleanup() { umount "$mnt" 2>/dev/null || true; rm -rf "$work"; }
