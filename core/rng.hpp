@@ -9,6 +9,7 @@
 // optimiser draws numbers inside a parallel evaluation.
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace optbench {
@@ -42,6 +43,26 @@ class Rng {
 
   // Uniform on [0, 1): the top 53 bits scaled by 2^-53.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+
+  // out[0..n) = n calls of uniform(), in order (the same numbers), with the
+  // state in locals for the whole loop: through the member array, each step
+  // stores the state and the next step loads it back, which puts a store and
+  // a load on the generator's serial dependency chain.
+  void fill_uniform(double* out, std::ptrdiff_t n) {
+    std::uint64_t s0 = state_[0], s1 = state_[1], s2 = state_[2], s3 = state_[3];
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const std::uint64_t result = rotl(s1 * 5, 7) * 9;
+      const std::uint64_t t = s1 << 17;
+      s2 ^= s0;
+      s3 ^= s1;
+      s1 ^= s2;
+      s0 ^= s3;
+      s2 ^= t;
+      s3 = rotl(s3, 45);
+      out[k] = static_cast<double>(result >> 11) * 0x1.0p-53;
+    }
+    state_ = {s0, s1, s2, s3};
+  }
   // Uniform on [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 

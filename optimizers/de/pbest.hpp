@@ -110,7 +110,14 @@ inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jra
   for (Eigen::Index first = 0; first < d; first += kBlock) {
     const Eigen::Index n = std::min(kBlock, d - first);
     // -1 < cr for every cr in [0, 1]: component jrand always takes the mutant.
-    for (Eigen::Index k = 0; k < n; ++k) u[k] = first + k == jrand ? -1.0 : rng.uniform();
+    const Eigen::Index m = jrand - first;
+    if (m >= 0 && m < n) {
+      rng.fill_uniform(u, m);
+      u[m] = -1.0;
+      rng.fill_uniform(u + m + 1, n - m - 1);
+    } else {
+      rng.fill_uniform(u, n);
+    }
     for (Eigen::Index k = 0; k < n; ++k) {
       const Eigen::Index j = first + k;
       const double xj = x[j];
@@ -155,51 +162,63 @@ void current_to_pbest_bin(const Population& pop, const DeArchive* archive, Eigen
       trial.data());
 }
 
-// The order of ranked(): by value, then index (a strict total order, so any
-// selection or sort by it has one result).
-inline auto better_of(const Eigen::VectorXd& values) {
-  return [&values](Eigen::Index a, Eigen::Index b) {
-    return values(a) < values(b) || (values(a) == values(b) && a < b);
-  };
-}
-
-// `out` becomes the k first members of 0..n-1 under `before` (a strict total
-// order), in that order: one pass with a heap of k holding the k first so far
-// (its front the last of them), O(n log k) with a well-predicted test for
-// almost every member, where a sort or nth_element mispredicts about half its
-// comparisons.
-template <class Before>
-void first_k(Eigen::Index n, Eigen::Index k, Before&& before, std::vector<Eigen::Index>& out) {
+// `out` becomes the k first members of 0..n-1 (n = values.size()) in the
+// order of ranked() (by value, then index) or its reverse, in that order. One
+// pass in index order keeps the first k seen so far in a sorted array:
+// because every kept member has a smaller index than the candidate i, "i goes
+// before kept member j" depends on the two values only, `later_first(v_i,
+// v_j)` (v_i < v_j for ranked(); v_i >= v_j for its reverse, where of equal
+// values the larger index comes first). A candidate that does not go before
+// the last kept one is dropped by one well-predicted test, which is almost
+// every member once the array is full; one that does is put in place by a
+// binary search whose step count depends on the size only (its comparisons
+// become selections, where a heap's or a sort's are mispredicted about half
+// the time) and a shift of the array's tail.
+template <class LaterFirst>
+void first_k(const Eigen::VectorXd& values, Eigen::Index k, LaterFirst&& later_first,
+             std::vector<Eigen::Index>& out) {
+  const Eigen::Index n = values.size();
+  k = std::min(k, n);
   out.clear();
   if (k <= 0) return;
-  out.reserve(static_cast<std::size_t>(k));
+  out.resize(static_cast<std::size_t>(k));
+  std::vector<double> key(static_cast<std::size_t>(k));  // values of out, kept alongside
+  double* kv = key.data();
+  Eigen::Index* ki = out.data();
+  Eigen::Index size = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (static_cast<Eigen::Index>(out.size()) < k) {
-      out.push_back(i);
-      std::push_heap(out.begin(), out.end(), before);
-    } else if (before(i, out.front())) {
-      std::pop_heap(out.begin(), out.end(), before);
-      out.back() = i;
-      std::push_heap(out.begin(), out.end(), before);
+    const double v = values(i);
+    if (size == k && !later_first(v, kv[k - 1])) continue;
+    // The kept members that stay before i are a prefix of the array: its
+    // length is i's place. Invariant: the place lies in [lo, lo + len].
+    Eigen::Index lo = 0, len = size;
+    while (len > 1) {
+      const Eigen::Index half = len / 2;
+      lo = later_first(v, kv[lo + half - 1]) ? lo : lo + half;
+      len -= half;
     }
+    lo += (len == 1 && !later_first(v, kv[lo])) ? 1 : 0;
+    const Eigen::Index last = size < k ? size : k - 1;  // the slot the shift fills
+    std::copy_backward(kv + lo, kv + last, kv + last + 1);
+    std::copy_backward(ki + lo, ki + last, ki + last + 1);
+    kv[lo] = v;
+    ki[lo] = i;
+    if (size < k) ++size;
   }
-  std::sort_heap(out.begin(), out.end(), before);
 }
 
 // `order` becomes the `top` best members, best first: the first `top`
 // entries of ranked(values).
 inline void rank_top(const Eigen::VectorXd& values, Eigen::Index top,
                      std::vector<Eigen::Index>& order) {
-  first_k(values.size(), top, better_of(values), order);
+  first_k(values, top, [](double vi, double vj) { return vi < vj; }, order);
 }
 
 // `order` becomes the `count` worst members, worst first: the last `count`
 // entries of ranked(values), reversed.
 inline void rank_worst(const Eigen::VectorXd& values, Eigen::Index count,
                        std::vector<Eigen::Index>& order) {
-  const auto better = better_of(values);
-  first_k(values.size(), count, [&](Eigen::Index a, Eigen::Index b) { return better(b, a); },
-          order);
+  first_k(values, count, [](double vi, double vj) { return vi >= vj; }, order);
 }
 
 }  // namespace optbench
