@@ -44,13 +44,17 @@ class Rng {
   // Uniform on [0, 1): the top 53 bits scaled by 2^-53.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
-  // out[0..n) = n calls of uniform(), in order (the same numbers), with the
-  // state in locals for the whole loop: through the member array, each step
-  // stores the state and the next step loads it back, which puts a store and
-  // a load on the generator's serial dependency chain.
-  void fill_uniform(double* out, std::ptrdiff_t n) {
+  // out[0..n) = uniforms on [0, 1) with 32-bit resolution, two per
+  // generator output: out[2q] is the low 32 bits of the q-th next_u64()
+  // scaled by 2^-32, out[2q + 1] its high 32 bits (for odd n the high half of
+  // the last output is not used), so ceil(n / 2) steps of the generator. For
+  // a comparison u < p that only needs P(u < p) = p within 2^-32, at half
+  // the cost of n calls of uniform(). The state stays in locals for the
+  // whole loop: through the member array, each step stores it and the next
+  // loads it back, a store and a load on the generator's serial chain.
+  void fill_uniform32(double* out, std::ptrdiff_t n) {
     std::uint64_t s0 = state_[0], s1 = state_[1], s2 = state_[2], s3 = state_[3];
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for (std::ptrdiff_t k = 0; k < n; k += 2) {
       const std::uint64_t result = rotl(s1 * 5, 7) * 9;
       const std::uint64_t t = s1 << 17;
       s2 ^= s0;
@@ -59,10 +63,12 @@ class Rng {
       s0 ^= s3;
       s2 ^= t;
       s3 = rotl(s3, 45);
-      out[k] = static_cast<double>(result >> 11) * 0x1.0p-53;
+      out[k] = static_cast<double>(result & 0xFFFFFFFFULL) * 0x1.0p-32;
+      if (k + 1 < n) out[k + 1] = static_cast<double>(result >> 32) * 0x1.0p-32;
     }
     state_ = {s0, s1, s2, s3};
   }
+
   // Uniform on [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 

@@ -91,15 +91,19 @@ inline double draw_scale_factor(Rng& rng, double location) {
 }
 
 // Binomial crossover of x (the target) with a mutant, component by component:
-// out_j = repair(mutant(j)) where j == jrand or u_j < cr, else x_j, with one
-// uniform draw u_j per component j != jrand, drawn in the order j = 0..d-1
-// (the draws of `if (j == jrand || rng.uniform() < cr)`, so the random stream
-// is that of the plain loop). Out-of-box mutant components get the
-// parent-midpoint repair. The draws go to a block of a small buffer first and
-// the block is then combined without a data-dependent branch: with a
+// out_j = repair(mutant(j)) where j == jrand or u_j < cr, else x_j. The u_j
+// have 32-bit resolution (P(u_j < cr) = cr within 2^-32), two per generator
+// output: in each block of 64 components (d <= 64: the whole vector), u_j
+// for the k-th component of the block is half k % 2 (low, high) of the
+// block's (k / 2)-th output of Rng::next_u64, drawn for every component,
+// jrand's included, so a trial takes ceil(d / 2) generator steps where one
+// 53-bit draw per component j != jrand took d - 1; the generator steps were
+// most of these DEs' cost per coordinate. Out-of-box mutant components get
+// the parent-midpoint repair. The draws go to a block of a small buffer first
+// and the block is then combined without a data-dependent branch: with a
 // self-adapted CR the per-component test is unpredictable, and a mispredicted
-// branch per component was most of these DEs' cost per coordinate. `mutant(j)`
-// must be pure (it is evaluated for every component, used or not).
+// branch per component cost more than the rest of the loop. `mutant(j)` must
+// be pure (it is evaluated for every component, used or not).
 template <class Mutant>
 inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jrand, double cr,
                                const Bounds& bounds, Rng& rng, Mutant&& mutant, double* out) {
@@ -110,14 +114,8 @@ inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jra
   for (Eigen::Index first = 0; first < d; first += kBlock) {
     const Eigen::Index n = std::min(kBlock, d - first);
     // -1 < cr for every cr in [0, 1]: component jrand always takes the mutant.
-    const Eigen::Index m = jrand - first;
-    if (m >= 0 && m < n) {
-      rng.fill_uniform(u, m);
-      u[m] = -1.0;
-      rng.fill_uniform(u + m + 1, n - m - 1);
-    } else {
-      rng.fill_uniform(u, n);
-    }
+    rng.fill_uniform32(u, n);
+    if (jrand >= first && jrand < first + n) u[jrand - first] = -1.0;
     for (Eigen::Index k = 0; k < n; ++k) {
       const Eigen::Index j = first + k;
       const double xj = x[j];

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -120,9 +121,11 @@ TEST(DeFamily, BitIdenticalAcrossThreadCounts) {
 }
 
 // The binomial crossover draws what the plain loop
-//   if (j == jrand || rng.uniform() < cr) out_j = repair(v_j) else out_j = x_j
-// draws, in the same order, and writes the same components, for dimensions
-// below, at and above its block of 64 and for jrand anywhere.
+//   u_j = half j % 2 (low, high) of output j / 2 of next_u64() times 2^-32
+//   if (j == jrand || u_j < cr) out_j = repair(v_j) else out_j = x_j
+// draws (the output count restarting at each block of 64, which is even, so
+// the same), in the same order, and writes the same components, for
+// dimensions below, at and above its block of 64 and for jrand anywhere.
 TEST(DeFamily, BinomialCrossoverMatchesThePlainLoop) {
   for (const Eigen::Index d : {1, 7, 64, 65, 130}) {
     const Bounds box{Vector::Constant(d, -1.0), Vector::Constant(d, 2.0)};
@@ -136,10 +139,15 @@ TEST(DeFamily, BinomialCrossoverMatchesThePlainLoop) {
       for (const double cr : {0.0, 0.3, 0.9, 1.0}) {
         Rng plain(99), blocked(99);
         Vector expected(d), got(d);
-        for (Eigen::Index j = 0; j < d; ++j)
-          expected(j) = (j == jrand || plain.uniform() < cr)
+        std::uint64_t word = 0;
+        for (Eigen::Index j = 0; j < d; ++j) {
+          if (j % 2 == 0) word = plain.next_u64();
+          const double u =
+              static_cast<double>(j % 2 == 0 ? word & 0xFFFFFFFFULL : word >> 32) * 0x1.0p-32;
+          expected(j) = (j == jrand || u < cr)
                             ? midpoint_repair(v(j), x(j), box.lower(j), box.upper(j))
                             : x(j);
+        }
         binomial_crossover(x.data(), d, jrand, cr, box, blocked,
                            [&](Eigen::Index j) { return v(j); }, got.data());
         EXPECT_EQ(got, expected) << "d " << d << " jrand " << jrand << " cr " << cr;
