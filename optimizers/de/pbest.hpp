@@ -96,14 +96,14 @@ inline double draw_scale_factor(Rng& rng, double location) {
 // output: in each block of 64 components (d <= 64: the whole vector), u_j
 // for the k-th component of the block is half k % 2 (low, high) of the
 // block's (k / 2)-th output of Rng::next_u64, drawn for every component,
-// jrand's included, so a trial takes ceil(d / 2) generator steps where one
-// 53-bit draw per component j != jrand took d - 1; the generator steps were
+// jrand's included: ceil(d / 2) generator steps a trial, against d - 1 for
+// one 53-bit uniform per component j != jrand, and the generator steps are
 // most of these DEs' cost per coordinate. Out-of-box mutant components get
 // the parent-midpoint repair. The draws go to a block of a small buffer first
 // and the block is then combined without a data-dependent branch: with a
 // self-adapted CR the per-component test is unpredictable, and a mispredicted
-// branch per component cost more than the rest of the loop. `mutant(j)` must
-// be pure (it is evaluated for every component, used or not).
+// branch per component would cost more than the rest of the loop. `mutant(j)`
+// must be pure (it is evaluated for every component, used or not).
 template <class Mutant>
 inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jrand, double cr,
                                const Bounds& bounds, Rng& rng, Mutant&& mutant, double* out) {
