@@ -1,7 +1,8 @@
 # Layer 2: numerics. The control toolkit: Riccati, LQR/LQI, Kalman, ZOH,
 # singular values and the fixed-size kernels. Knows Eigen, core/errors and
 # nlohmann-json (controller_json: the controller block's JSON form) only.
-add_library(optbench_control STATIC control.cpp margins.cpp step_info.cpp controller_json.cpp)
+add_library(optbench_control STATIC control.cpp margins.cpp step_info.cpp controller_json.cpp
+  dispatch.cpp)
 add_library(optbench::control ALIAS optbench_control)
 target_link_libraries(optbench_control PUBLIC optbench_core PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
 # The dynamic-size instantiations of the kernels (detail/kernels.hpp): a
@@ -17,4 +18,9 @@ set_source_files_properties(control.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
 # impossible 2^63-byte sizes of the -Wrestrict false positives switched off in
 # the top-level CMakeLists.txt).
 set_source_files_properties(controller_json.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+  SKIP_UNITY_BUILD_INCLUSION ON)
+# The run-time dispatched kernels (detail/dispatch.hpp): target-attributed
+# intrinsics only, no Eigen, so outside the unity batch and the precompiled
+# header.
+set_source_files_properties(dispatch.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   SKIP_UNITY_BUILD_INCLUSION ON)

@@ -125,10 +125,24 @@ inline constexpr int padded_rows(int n) {
 // log_abs_det is accumulated only when `want_log_det` (its logarithms are a
 // tenth of the inverse's cost, and the sign iteration needs them only while
 // it scales).
+// Builds below AVX-512 run it by the processor's kernel (dispatch.hpp) where
+// it has one: the same operations, with the fused column updates of the
+// AVX-512 builds.
 template <int P, int N>
 bool gauss_jordan_inverse_padded(Eigen::Matrix<double, P, N>& a, double& log_abs_det,
                                  bool want_log_det = true) {
   static_assert(P != Eigen::Dynamic && N != Eigen::Dynamic && P >= N, "fixed padded storage");
+  if constexpr (!small_gemm_inline) {
+    double largest[N];
+    const Dispatched run = gauss_jordan_padded_with(processor_kernels(), a.data(), P, N, largest);
+    if (run == Dispatched::refused) return false;
+    if (run == Dispatched::done) {
+      log_abs_det = 0.0;
+      if (want_log_det)
+        for (int k = 0; k < N; ++k) log_abs_det += std::log(largest[k]);
+      return true;
+    }
+  }
   using Column = Eigen::Matrix<double, P, 1>;
   int swapped_with[N];
   double pivot_row[N];
@@ -169,14 +183,20 @@ Eigen::Matrix<double, N, M> solve_general(const Eigen::Matrix<double, N, N>& a,
     double unused = 0.0;
     if (gauss_jordan_inverse_padded<padded_rows(N), N>(inverse, unused, false)) {
       Eigen::Matrix<double, N, M> x;
-#if OPTBENCH_HAS_SMALL_GEMM
       if constexpr (N <= 24 && M != Eigen::Dynamic) {
-        small_gemm(N, N, M, inverse.data(), inverse.outerStride(), b.data(), N, x.data(), N);
+        const bool done =
+            small_gemm(N, N, M, inverse.data(), inverse.outerStride(), b.data(), N, x.data(), N);
+        if constexpr (small_gemm_inline) {
+          return x;
+        } else {
+          if (done) return x;
+          x.noalias() = inverse.template topRows<N>() * b;
+          return x;
+        }
+      } else {
+        x.noalias() = inverse.template topRows<N>() * b;
         return x;
       }
-#endif
-      x.noalias() = inverse.template topRows<N>() * b;
-      return x;
     }
   }
   return Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>(a).solve(b);
@@ -449,20 +469,25 @@ double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
 }
 
 // a * b. Fixed sizes up to 24 go through small_gemm.hpp's register kernel
-// on AVX-512 builds (Eigen's blocked GEMM repacks both operands on every
-// call, which at these sizes costs more than the arithmetic); dynamic sizes
-// and other builds use Eigen's product.
+// (Eigen's blocked GEMM repacks both operands on every call, which at these
+// sizes costs more than the arithmetic): inline on AVX-512 builds, the
+// processor's on others; dynamic sizes, and processors without AVX2 + FMA,
+// use Eigen's product.
 template <int N>
 Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
                                            const Eigen::Matrix<double, N, N>& b) {
-#if OPTBENCH_HAS_SMALL_GEMM
   if constexpr (N != Eigen::Dynamic && N <= 24) {
     Eigen::Matrix<double, N, N> c;
-    small_gemm(N, N, N, a.data(), N, b.data(), N, c.data(), N);
-    return c;
+    const bool done = small_gemm(N, N, N, a.data(), N, b.data(), N, c.data(), N);
+    if constexpr (small_gemm_inline) {
+      return c;
+    } else {
+      if (done) return c;
+      return a * b;
+    }
+  } else {
+    return a * b;
   }
-#endif
-  return a * b;
 }
 
 // Matrix exponential by scaling and squaring with diagonal Pade approximants

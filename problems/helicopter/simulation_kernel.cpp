@@ -174,18 +174,19 @@ ItaeKernel best_itae_kernel() {
 
 namespace {
 
-// dst = lhs * rhs for the products below: control::detail::small_gemm where
-// the build targets AVX-512 (its header says why), Eigen's product elsewhere.
-// dst must not overlap lhs or rhs.
+// dst = lhs * rhs for the products below: control::detail::small_gemm (its
+// header says why; inline where the build targets AVX-512, the processor's
+// AVX-512 or AVX2 kernel in other builds), Eigen's product on processors
+// without either. dst must not overlap lhs or rhs.
 template <class Dst, class Lhs, class Rhs>
 inline void multiply(Dst&& dst, const Lhs& lhs, const Rhs& rhs) {
-#if OPTBENCH_HAS_SMALL_GEMM
-  control::detail::small_gemm(static_cast<int>(lhs.rows()), static_cast<int>(lhs.cols()),
-                              static_cast<int>(rhs.cols()), lhs.data(), lhs.outerStride(),
-                              rhs.data(), rhs.outerStride(), dst.data(), dst.outerStride());
-#else
-  dst.noalias() = lhs * rhs;
-#endif
+  const bool done = control::detail::small_gemm(
+      static_cast<int>(lhs.rows()), static_cast<int>(lhs.cols()), static_cast<int>(rhs.cols()),
+      lhs.data(), lhs.outerStride(), rhs.data(), rhs.outerStride(), dst.data(),
+      dst.outerStride());
+  if constexpr (!control::detail::small_gemm_inline) {
+    if (!done) dst.noalias() = lhs * rhs;
+  }
 }
 
 // Phi = exp(A dt), its powers Phi^(2^i) up to 2^top <= b, and Phi^b.
@@ -291,7 +292,15 @@ void block_starts(const M20& phi_block, const M20x3& x_ss, int blocks, BlockStar
 double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
                   const BlockStarts& starts, int blocks) {
   M20 input_gram;
-  input_gram.noalias() = inputs.transpose() * inputs;
+  if constexpr (control::detail::small_gemm_inline) {
+    input_gram.noalias() = inputs.transpose() * inputs;
+  } else {
+    // The processor's dot-product kernel where it has AVX2 + FMA or
+    // AVX-512 (Eigen's SSE2 product was 7 % of a stable evaluation).
+    if (!control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n,
+                                    inputs.data(), 4 * b, input_gram.data(), n))
+      input_gram.noalias() = inputs.transpose() * inputs;
+  }
   Eigen::Matrix<double, 4, n> input_sum = inputs.topRows<4>();
   for (int j = 1; j < b; ++j) input_sum += inputs.middleRows<4>(4 * j);
   M20x3 linear;  // column e: 2 (sum_j C_d Phi^j)' d_e
