@@ -26,6 +26,16 @@ enum class CareStatus {
 
 inline constexpr int twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
 
+// True when every entry is finite: x * 0 is NaN exactly for an infinite or
+// NaN x and a signed zero otherwise, so the sum is zero iff all are finite.
+// A plain vectorised reduction, where Eigen's allFinite() tests one entry at
+// a time with an early exit (1.4 % of a stable helicopter fitness
+// evaluation for the sign iteration's 24 x 22 iterates, perf).
+template <class Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& a) {
+  return (a.array() * 0.0).sum() == 0.0;
+}
+
 template <class Derived>
 double norm1(const Eigen::MatrixBase<Derived>& a) {
   return a.cwiseAbs().colwise().sum().maxCoeff();
@@ -258,7 +268,7 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
     next *= 0.5 / c;
     next.noalias() += (0.5 * c) * work;
-    if (!next.allFinite()) return CareStatus::non_finite;
+    if (!all_finite(next)) return CareStatus::non_finite;
     const double change = norm1(next - work) / norm1(next);
     work.swap(next);
     if (change <= settings.tolerance || final_step) {

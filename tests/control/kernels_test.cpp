@@ -139,6 +139,20 @@ TEST(GaussJordan, InverseAndLogDeterminant) {
   }
 }
 
+TEST(AllFinite, AgreesWithEigenOnEveryKindOfEntry) {
+  const double big = std::numeric_limits<double>::max();
+  const double specials[] = {0.0, -0.0, 1.0, -big, big, std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()};
+  for (const double x : specials)
+    for (int at = 0; at < 24 * 22; at += 37) {
+      Eigen::Matrix<double, 24, 22> m = Eigen::Matrix<double, 24, 22>::Constant(-big);
+      m(at) = x;
+      EXPECT_EQ(cd::all_finite(m), m.allFinite()) << x << " at " << at;
+    }
+}
+
 TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
   Eigen::Matrix3d a;
   a << 1, 2, 3, 2, 4, 6, 0, 1, 1;  // rank 2
