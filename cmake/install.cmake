@@ -21,9 +21,10 @@ install(TARGETS optbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT optbenchTargets NAMESPACE optbench:: FILE optbenchTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/optbench)
 
+# Headers, and the kernel bodies they include (*.inc: control/detail/small_gemm_avx512.inc).
 foreach(module core control optimizers problems harness cli)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/optbench/${module}
-    FILES_MATCHING PATTERN "*.hpp")
+    FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inc")
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/optbench/scripts
   FILES_MATCHING PATTERN "report.py")

@@ -124,7 +124,7 @@ __attribute__((target("avx2,fma"))) double itae_sum_avx2(const double* m, const 
 // GCC 12's own _mm512_reduce_add_pd (its `__Y = __Y` idiom in
 // avx512fintrin.h) trips -Wmaybe-uninitialized, a false positive fixed in
 // GCC 13; the top-level CMakeLists silences it for AVX-512 builds, and this
-// function is the one AVX-512 code of the portable and AVX2 builds.
+// function is the one use of it in the portable and AVX2 builds.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
