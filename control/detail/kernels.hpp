@@ -4,7 +4,9 @@
 // Eigen::Dynamic, the helicopter fitness with its compile-time sizes, so the
 // hot path allocates nothing. Include only from .cpp files (heavy templates).
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -29,6 +31,20 @@ inline constexpr int twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic 
 template <class Derived>
 double norm1(const Eigen::MatrixBase<Derived>& a) {
   return a.cwiseAbs().colwise().sum().maxCoeff();
+}
+
+// True when every entry is finite (an exponent field not all ones), the
+// answer of Eigen's allFinite(), which tests one entry at a time with a
+// branch each; this loop is one OR-reduction the compiler vectorises, which
+// matters for the 24 x 22 sign-function iterate checked every step.
+template <class Derived>
+bool all_finite(const Eigen::PlainObjectBase<Derived>& a) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+  const double* x = a.data();
+  std::uint64_t not_finite = 0;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    not_finite |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>(x[i]) & exponent) == exponent);
+  return not_finite == 0;
 }
 
 // Relative residual of A'P + PA - PGP + Q (Frobenius norms), scaled by the
@@ -63,16 +79,15 @@ struct SignIterationSettings {
 // row p with the largest |a(p, k)| (the first of equals) is swapped into row
 // k; `largest` = |a(k, k)| after the swap. Returns p, or -1 (nothing swapped)
 // when that pivot is zero or not finite.
+// The largest |a(i, k)| is found first by a (vectorised) maximum and then
+// its first row by an equality scan: the same row as a running comparison,
+// without a branch whose outcome changes with the data.
 template <class Dense>
 int partial_pivot(Dense& a, int k, int n, double& largest) {
-  int p = k;
-  largest = std::abs(a(k, k));
-  for (int i = k + 1; i < n; ++i)
-    if (std::abs(a(i, k)) > largest) {
-      largest = std::abs(a(i, k));
-      p = i;
-    }
+  largest = a.col(k).segment(k, n - k).cwiseAbs().maxCoeff();
   if (!(largest > 0.0) || !std::isfinite(largest)) return -1;
+  int p = k;
+  while (std::abs(a(p, k)) != largest) ++p;
   if (p != k) a.row(k).swap(a.row(p));
   return p;
 }
@@ -110,6 +125,23 @@ bool gauss_jordan_inverse(Eigen::Matrix<double, N, N>& a, double& log_abs_det) {
   return true;
 }
 
+// log(x_0 x_1 ... x_{n-1}) for positive finite x with one logarithm instead
+// of n: the binary exponents are summed exactly and the mantissas, each in
+// [1/2, 1), multiplied and renormalised as they go (no overflow or
+// underflow whatever n). Differs from the sum of the n logarithms at
+// rounding level.
+inline double log_of_product(const double* x, int n) {
+  double mantissa = 1.0;
+  long exponent = 0;
+  for (int i = 0; i < n; ++i) {
+    int own = 0, carried = 0;
+    const double fraction = std::frexp(x[i], &own);
+    mantissa = std::frexp(mantissa * fraction, &carried);
+    exponent += own + carried;
+  }
+  return std::log(mantissa) + static_cast<double>(exponent) * 0.69314718055994530942;
+}
+
 // Rows of fixed-size storage rounded up to whole 64-byte vectors, so that a
 // column of a padded matrix is a whole number of AVX-512 (or AVX2, SSE2)
 // registers and its columns stay aligned: the padding rows hold zeros.
@@ -132,14 +164,12 @@ bool gauss_jordan_inverse_padded(Eigen::Matrix<double, P, N>& a, double& log_abs
   using Column = Eigen::Matrix<double, P, 1>;
   int swapped_with[N];
   double pivot_row[N];
-  log_abs_det = 0.0;
+  double pivot_size[N];
   for (int k = 0; k < N; ++k) {
-    double largest = 0.0;
-    const int p = partial_pivot(a, k, N, largest);
+    const int p = partial_pivot(a, k, N, pivot_size[k]);
     if (p < 0) return false;
     swapped_with[k] = p;
     const double pivot = a(k, k);
-    if (want_log_det) log_abs_det += std::log(largest);
     a(k, k) = 1.0;
     for (int j = 0; j < N; ++j) pivot_row[j] = a(k, j) / pivot;
     Column column = a.col(k);
@@ -150,6 +180,7 @@ bool gauss_jordan_inverse_padded(Eigen::Matrix<double, P, N>& a, double& log_abs
   }
   for (int k = N - 1; k >= 0; --k)
     if (swapped_with[k] != k) a.col(k).swap(a.col(swapped_with[k]));
+  log_abs_det = want_log_det ? log_of_product(pivot_size, N) : 0.0;
   return true;
 }
 
@@ -181,6 +212,80 @@ Eigen::Matrix<double, N, M> solve_general(const Eigen::Matrix<double, N, N>& a,
   }
   return Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>(a).solve(b);
 }
+
+// Least-squares solution x of min ||A x - B||_F for fixed-size A (Rows x N,
+// Rows >= N, any trailing zero rows of padding) by Householder QR with
+// column pivoting (Golub & Van Loan, "Matrix Computations", 4th ed. 2013,
+// section 5.4.2: at step k the column of largest norm over rows k.. is
+// moved to position k; the norms are recomputed, not downdated, which at
+// these sizes costs a few vector operations). Each reflector is applied to
+// A and B as whole padded columns (rows above k masked to zero), so every
+// update is a few full-register operations; Eigen's ColPivHouseholderQR,
+// which this replaces on the fixed-size path, works on shrinking blocks and
+// took 8 % of a helicopter fitness evaluation. Returns false when A is
+// rank deficient by the rule of Eigen's ColPivHouseholderQR::rank(): some
+// |R_kk| <= threshold * max_j |R_jj| (or a zero or non-finite column).
+// GCC 12 reports "'__Y' is used uninitialized" inside its own AVX-512
+// headers when Eigen's 8-wide reductions (dot, squaredNorm) are inlined
+// here (the deliberate `__Y = __Y` idiom of _mm256_undefined_pd, a false
+// positive fixed in GCC 13); silenced for this function only.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+template <int Rows, int N, int M>
+bool least_squares_colpiv(Eigen::Matrix<double, Rows, N> a, Eigen::Matrix<double, Rows, M> b,
+                          double threshold, Eigen::Matrix<double, N, M>& x) {
+  static_assert(Rows != Eigen::Dynamic && N != Eigen::Dynamic && M != Eigen::Dynamic &&
+                    Rows >= N,
+                "fixed sizes");
+  using Column = Eigen::Matrix<double, Rows, 1>;
+  int column_at[N];  // column_at[k]: the column of A moved to position k
+  double diagonal[N];
+  for (int k = 0; k < N; ++k) column_at[k] = k;
+  Column below = Column::Ones();  // 1 on rows k.., 0 above
+  double largest_diagonal = 0.0;
+  for (int k = 0; k < N; ++k) {
+    int best = k;
+    double best_norm2 = -1.0;
+    for (int j = k; j < N; ++j) {
+      const double norm2 = a.col(j).cwiseProduct(below).squaredNorm();
+      if (norm2 > best_norm2) {
+        best_norm2 = norm2;
+        best = j;
+      }
+    }
+    if (best != k) {
+      a.col(k).swap(a.col(best));
+      std::swap(column_at[k], column_at[best]);
+    }
+    Column v = a.col(k).cwiseProduct(below);
+    const double norm = std::sqrt(v.squaredNorm());
+    if (!(norm > 0.0) || !std::isfinite(norm)) return false;
+    const double alpha = v(k) > 0.0 ? -norm : norm;
+    v(k) -= alpha;
+    // 2 / |v|^2 = -1 / (alpha v_k): |v|^2 = 2 norm (norm + |x_k|) = -2 alpha v_k.
+    const double beta = -1.0 / (alpha * v(k));
+    diagonal[k] = alpha;
+    largest_diagonal = std::max(largest_diagonal, norm);
+    for (int j = k + 1; j < N; ++j) a.col(j) -= (beta * v.dot(a.col(j))) * v;
+    for (int j = 0; j < M; ++j) b.col(j) -= (beta * v.dot(b.col(j))) * v;
+    below(k) = 0.0;
+  }
+  for (int k = 0; k < N; ++k)
+    if (!(std::abs(diagonal[k]) > threshold * largest_diagonal)) return false;
+  // R y = (Q'B)(0..N-1) by back substitution; R(k, j) = a(k, j) above the diagonal.
+  Eigen::Matrix<double, N, M> y = b.template topRows<N>();
+  for (int k = N - 1; k >= 0; --k) {
+    for (int j = k + 1; j < N; ++j) y.row(k) -= a(k, j) * y.row(j);
+    y.row(k) /= diagonal[k];
+  }
+  for (int k = 0; k < N; ++k) x.row(column_at[k]) = y.row(k);
+  return true;
+}
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
 
 // Stabilising solution of the continuous algebraic Riccati equation
 //   A'P + PA - P G P + Q = 0,   G = B R^-1 B'
@@ -238,7 +343,7 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
     next *= 0.5 / c;
     next.noalias() += (0.5 * c) * work;
-    if (!next.allFinite()) return CareStatus::non_finite;
+    if (!all_finite(next)) return CareStatus::non_finite;
     const double change = norm1(next - work) / norm1(next);
     work.swap(next);
     if (change <= settings.tolerance || final_step) {
@@ -254,21 +359,27 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
   if (!converged) return CareStatus::not_converged;
   z = work.topRows(2 * n);
 
-  using Stack = Eigen::Matrix<double, H, N>;
-  Stack lhs(2 * n, n);
-  Stack rhs(2 * n, n);
-  lhs.topRows(n) = z.topRightCorner(n, n);
-  lhs.bottomRows(n) = z.bottomRightCorner(n, n) + Mat::Identity(n, n);
-  rhs.topRows(n) = -(z.topLeftCorner(n, n) + Mat::Identity(n, n));
-  rhs.bottomRows(n) = -z.bottomLeftCorner(n, n);
-  Eigen::ColPivHouseholderQR<Stack> qr(lhs);
   // Rank below n: the stable subspace is not a graph [I; P] (no stabilising
   // solution, e.g. an unstabilisable mode).
-  qr.setThreshold(1e-10);
-  if (qr.rank() < n) return CareStatus::ill_conditioned_subspace;
-  p = qr.solve(rhs);
+  constexpr double rank_threshold = 1e-10;
+  using Stack = Eigen::Matrix<double, Rows, N>;
+  Stack lhs = Stack::Zero(work.rows(), n);
+  Stack rhs = Stack::Zero(work.rows(), n);
+  lhs.topRows(n) = z.topRightCorner(n, n);
+  lhs.middleRows(n, n) = z.bottomRightCorner(n, n) + Mat::Identity(n, n);
+  rhs.topRows(n) = -(z.topLeftCorner(n, n) + Mat::Identity(n, n));
+  rhs.middleRows(n, n) = -z.bottomLeftCorner(n, n);
+  if constexpr (Rows == Eigen::Dynamic) {
+    Eigen::ColPivHouseholderQR<Stack> qr(lhs);
+    qr.setThreshold(rank_threshold);
+    if (qr.rank() < n) return CareStatus::ill_conditioned_subspace;
+    p = qr.solve(rhs);
+  } else {
+    if (!least_squares_colpiv<Rows, N, N>(lhs, rhs, rank_threshold, p))
+      return CareStatus::ill_conditioned_subspace;
+  }
   p = 0.5 * (p + p.transpose()).eval();
-  if (!p.allFinite()) return CareStatus::non_finite;
+  if (!all_finite(p)) return CareStatus::non_finite;
   return CareStatus::ok;
 }
 
@@ -333,7 +444,7 @@ double max_real_eigenvalue(const Eigen::Matrix<double, N, N>& a) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const int n = static_cast<int>(a.rows());
   if (n == 0) return -inf;
-  if (!a.allFinite()) return inf;
+  if (!all_finite(a)) return inf;
   Eigen::Matrix<double, N, N> h = a;
   hessenberg_in_place<N>(h);
   const double eps = std::numeric_limits<double>::epsilon();

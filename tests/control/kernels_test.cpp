@@ -2,6 +2,7 @@
 // against Eigen's general routines and closed forms.
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -150,3 +151,96 @@ TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
 }
 
 }  // namespace
+
+TEST(AllFinite, AgreesWithEigenOnEveryKindOfEntry) {
+  Eigen::Matrix<double, 24, 22> m = Eigen::Matrix<double, 24, 22>::Constant(-3.5);
+  m(0, 0) = 0.0;
+  m(1, 0) = -0.0;
+  m(2, 0) = std::numeric_limits<double>::denorm_min();
+  m(3, 0) = std::numeric_limits<double>::max();
+  EXPECT_TRUE(cd::all_finite(m));
+  const double bad[] = {std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::quiet_NaN()};
+  for (const double value : bad)
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{23, 21}, std::pair{7, 13}}) {
+      Eigen::Matrix<double, 24, 22> copy = m;
+      copy(i, j) = value;
+      EXPECT_FALSE(cd::all_finite(copy)) << value << " at " << i << "," << j;
+      EXPECT_EQ(cd::all_finite(copy), copy.allFinite());
+    }
+}
+
+// The fixed-size least-squares solve of the sign-function Riccati solver
+// against Eigen's ColPivHouseholderQR, on full-rank and rank-deficient stacks
+// of the solver's shape (22 x 11 in 24 padded rows, 11 right-hand sides).
+using Stack = Eigen::Matrix<double, 24, 11>;
+bool solve_stack(const Stack& a, const Stack& b, Eigen::Matrix<double, 11, 11>& x) {
+  return cd::least_squares_colpiv<24, 11, 11>(a, b, 1e-10, x);
+}
+
+TEST(LeastSquaresColPiv, MatchesEigenColPivQr) {
+  optbench::Rng rng(11);
+  double worst = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::Matrix<double, 24, 11> a = Eigen::Matrix<double, 24, 11>::Zero();
+    Eigen::Matrix<double, 24, 11> b = Eigen::Matrix<double, 24, 11>::Zero();
+    const double scale = std::pow(10.0, trial % 9 - 4);
+    for (int i = 0; i < 22; ++i)
+      for (int j = 0; j < 11; ++j) {
+        a(i, j) = scale * rng.normal() * (j % 3 == 0 ? 1e3 : 1.0);  // uneven column norms
+        b(i, j) = rng.normal();
+      }
+    Eigen::Matrix<double, 11, 11> x;
+    ASSERT_TRUE(solve_stack(a, b, x)) << trial;
+    const Eigen::Matrix<double, 22, 11> a22 = a.topRows<22>();
+    Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 22, 11>> qr(a22);
+    const Eigen::Matrix<double, 11, 11> reference = qr.solve(Eigen::Matrix<double, 22, 11>(b.topRows<22>()));
+    // Forward error bound of a least-squares solve: a few cond(A) eps.
+    const double cond = qr.matrixR().diagonal().cwiseAbs().maxCoeff() /
+                        qr.matrixR().diagonal().cwiseAbs().minCoeff();
+    const double error = (x - reference).norm() / reference.norm();
+    worst = std::max(worst, error / cond);
+    EXPECT_LT(error, 1e-13 * cond) << trial;
+  }
+  RecordProperty("worst_error_over_cond", std::to_string(worst));
+}
+
+TEST(LeastSquaresColPiv, RefusesRankDeficientAndNonFiniteStacks) {
+  optbench::Rng rng(12);
+  Eigen::Matrix<double, 24, 11> a = Eigen::Matrix<double, 24, 11>::Zero();
+  const Eigen::Matrix<double, 24, 11> b = Eigen::Matrix<double, 24, 11>::Ones();
+  for (int i = 0; i < 22; ++i)
+    for (int j = 0; j < 11; ++j) a(i, j) = rng.normal();
+  Eigen::Matrix<double, 11, 11> x;
+  EXPECT_TRUE(solve_stack(a, b, x));
+  Eigen::Matrix<double, 24, 11> dependent = a;
+  dependent.col(7) = 2.0 * a.col(2) - a.col(4);  // rank 10
+  EXPECT_FALSE(solve_stack(dependent, b, x));
+  Eigen::Matrix<double, 24, 11> nearly = a;
+  nearly.col(5) = a.col(1) + 1e-13 * a.col(3);  // numerically rank 10 at 1e-10
+  EXPECT_FALSE(solve_stack(nearly, b, x));
+  Eigen::Matrix<double, 24, 11> zero_column = a;
+  zero_column.col(0).setZero();
+  EXPECT_FALSE(solve_stack(zero_column, b, x));
+  Eigen::Matrix<double, 24, 11> not_finite = a;
+  not_finite(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(solve_stack(not_finite, b, x));
+}
+
+TEST(LogOfProduct, MatchesTheSumOfLogarithmsWithoutOverflow) {
+  optbench::Rng rng(13);
+  for (int trial = 0; trial < 200; ++trial) {
+    double x[40];
+    double sum = 0.0;
+    const int n = 1 + trial % 40;
+    for (int i = 0; i < n; ++i) {
+      x[i] = std::exp(rng.uniform(-700.0, 700.0));  // the product over/underflows
+      sum += std::log(x[i]);
+    }
+    EXPECT_NEAR(cd::log_of_product(x, n), sum, 1e-12 * std::max(1.0, std::abs(sum))) << trial;
+  }
+  const double tiny[] = {std::numeric_limits<double>::denorm_min(), 1.0, 0.5};
+  EXPECT_NEAR(cd::log_of_product(tiny, 3), std::log(std::numeric_limits<double>::denorm_min()) +
+                                               std::log(0.5), 1e-12);
+}
