@@ -28,16 +28,6 @@ enum class CareStatus {
 
 inline constexpr int twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
 
-// True when every entry is finite: x * 0 is NaN exactly for an infinite or
-// NaN x and a signed zero otherwise, so the sum is zero iff all are finite.
-// A plain vectorised reduction, where Eigen's allFinite() tests one entry at
-// a time with an early exit (1.4 % of a stable helicopter fitness
-// evaluation for the sign iteration's 24 x 22 iterates, perf).
-template <class Derived>
-bool all_finite(const Eigen::MatrixBase<Derived>& a) {
-  return (a.array() * 0.0).sum() == 0.0;
-}
-
 template <class Derived>
 double norm1(const Eigen::MatrixBase<Derived>& a) {
   return a.cwiseAbs().colwise().sum().maxCoeff();
@@ -179,9 +169,7 @@ bool gauss_jordan_inverse_padded(Eigen::Matrix<double, P, N>& a, double& log_abs
     const Dispatched run = gauss_jordan_padded_with(processor_kernels(), a.data(), P, N, largest);
     if (run == Dispatched::refused) return false;
     if (run == Dispatched::done) {
-      log_abs_det = 0.0;
-      if (want_log_det)
-        for (int k = 0; k < N; ++k) log_abs_det += std::log(largest[k]);
+      log_abs_det = want_log_det ? log_of_product(largest, N) : 0.0;
       return true;
     }
   }

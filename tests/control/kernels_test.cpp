@@ -166,25 +166,6 @@ TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
 
 }  // namespace
 
-TEST(AllFinite, AgreesWithEigenOnEveryKindOfEntry) {
-  Eigen::Matrix<double, 24, 22> m = Eigen::Matrix<double, 24, 22>::Constant(-3.5);
-  m(0, 0) = 0.0;
-  m(1, 0) = -0.0;
-  m(2, 0) = std::numeric_limits<double>::denorm_min();
-  m(3, 0) = std::numeric_limits<double>::max();
-  EXPECT_TRUE(cd::all_finite(m));
-  const double bad[] = {std::numeric_limits<double>::infinity(),
-                        -std::numeric_limits<double>::infinity(),
-                        std::numeric_limits<double>::quiet_NaN()};
-  for (const double value : bad)
-    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{23, 21}, std::pair{7, 13}}) {
-      Eigen::Matrix<double, 24, 22> copy = m;
-      copy(i, j) = value;
-      EXPECT_FALSE(cd::all_finite(copy)) << value << " at " << i << "," << j;
-      EXPECT_EQ(cd::all_finite(copy), copy.allFinite());
-    }
-}
-
 // The fixed-size least-squares solve of the sign-function Riccati solver
 // against Eigen's ColPivHouseholderQR, on full-rank and rank-deficient stacks
 // of the solver's shape (22 x 11 in 24 padded rows, 11 right-hand sides).
