@@ -385,6 +385,16 @@ double BbobProblem::evaluate(const VectorRef& x) const {
   return value(x.data());
 }
 
+// GCC 12 reports work.a[0] / work.b[0] as "may be used uninitialized" in
+// the cases below where mat_vec or a loop over i < d has just written them
+// (d >= 2, checked by the constructor): a false positive of its -Wmaybe-uninitialized
+// analysis through the Work indirection, seen in builds below AVX-512 (the
+// AVX-512 build turns the warning off for its own GCC 12 false positives,
+// CMakeLists.txt). Silenced for this function only.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 double BbobProblem::value(const double* x) const {
   const int d = d_;
   const double* shift = shift_.data();
@@ -638,6 +648,9 @@ double BbobProblem::value(const double* x) const {
       return 0.0;
   }
 }
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
 
 RegistryEntry<Problem> bbob_registry_entry() {
   return parsed_entry<Problem>(
