@@ -60,10 +60,10 @@ if(NOT OPTBENCH_MPI STREQUAL OFF)
     message(STATUS "optbench: MPI back-end off (no MPI C library found)")
   endif()
 endif()
-# Eigen's eigenvalue solvers (controller_report.cpp) and the commit read at
-# build time (regenerated on every commit: a small translation unit of its own).
-set_source_files_properties(controller_report.cpp ${OPTBENCH_VERSION_SOURCE}
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The commit read at build time (regenerated on every commit: a small
+# translation unit of its own). controller_report.cpp, in the batch, takes its
+# eigenvalues from the control library (Eigen's EigenSolver compiled once there).
+set_source_files_properties(${OPTBENCH_VERSION_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # export_coco.cpp and export_ioh.cpp each define safe() in an anonymous
 # namespace: the former is compiled on its own.
 set_source_files_properties(export_coco.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
+#include "optbench/control/control.hpp"
 #include "optbench/control/controller_json.hpp"
 #include "optbench/harness/report.hpp"
 
@@ -34,21 +34,23 @@ std::string name_at(const json& names, Eigen::Index i) {
                                                   : std::to_string(i);
 }
 
-std::string short_number(double v) {
+// Numbers in the controller tables: four significant digits, a dash for a
+// missing value.
+std::string cell_number(double v) {
   if (std::isnan(v)) return "—";
   if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
   char text[64];
   std::snprintf(text, sizeof text, "%.4g", v);
   return text;
 }
-std::string short_number(const json& v) {
-  return v.is_number() ? short_number(v.get<double>()) : std::string("—");
+std::string cell_number(const json& v) {
+  return v.is_number() ? cell_number(v.get<double>()) : std::string("—");
 }
 
 std::string list_text(const json& values) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? ", " : "") + short_number(values[i]);
+    out += (i ? ", " : "") + cell_number(values[i]);
   return out + "]";
 }
 
@@ -76,7 +78,7 @@ void gain_table(std::ostringstream& md, const std::string& name, const json& m) 
   md << "\n";
   for (std::size_t i = 0; i < m["values"].size(); ++i) {
     md << "| " << name_at(m["rows"], static_cast<Eigen::Index>(i)) << " |";
-    for (const auto& v : m["values"][i]) md << " " << short_number(v) << " |";
+    for (const auto& v : m["values"][i]) md << " " << cell_number(v) << " |";
     md << "\n";
   }
   md << "\n";
@@ -86,11 +88,11 @@ void weights_line(std::ostringstream& md, const json& w) {
   md << "Weights:";
   if (w.contains("z")) md << " exponents z = " << list_text(w["z"]) << ";";
   if (w.contains("n")) md << " n = 10^z = " << list_text(w["n"]) << ";";
-  md << " F = " << short_number(w.value("f", json(nullptr))) << " (ITAE "
-     << short_number(w.value("itae", json(nullptr))) << ", effort "
-     << short_number(w.value("effort", json(nullptr))) << "; l1 = "
-     << short_number(w.value("l1", json(nullptr))) << ", l2 = "
-     << short_number(w.value("l2", json(nullptr))) << ").\n\n";
+  md << " F = " << cell_number(w.value("f", json(nullptr))) << " (ITAE "
+     << cell_number(w.value("itae", json(nullptr))) << ", effort "
+     << cell_number(w.value("effort", json(nullptr))) << "; l1 = "
+     << cell_number(w.value("l1", json(nullptr))) << ", l2 = "
+     << cell_number(w.value("l2", json(nullptr))) << ").\n\n";
 }
 
 void step_table(std::ostringstream& md, const json& summary) {
@@ -100,10 +102,10 @@ void step_table(std::ostringstream& md, const json& summary) {
         "PeakTime | SteadyStateValue |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summary["step_info"])
     md << "| " << s.value("experiment", std::string("?")) << " | "
-       << s.value("output", std::string("?")) << " | " << short_number(s["RiseTime"]) << " | "
-       << short_number(s["SettlingTime"]) << " | " << short_number(s["Overshoot"]) << " | "
-       << short_number(s["Undershoot"]) << " | " << short_number(s["Peak"]) << " | "
-       << short_number(s["PeakTime"]) << " | " << short_number(s["SteadyStateValue"]) << " |\n";
+       << s.value("output", std::string("?")) << " | " << cell_number(s["RiseTime"]) << " | "
+       << cell_number(s["SettlingTime"]) << " | " << cell_number(s["Overshoot"]) << " | "
+       << cell_number(s["Undershoot"]) << " | " << cell_number(s["Peak"]) << " | "
+       << cell_number(s["PeakTime"]) << " | " << cell_number(s["SteadyStateValue"]) << " |\n";
   md << "\n";
 }
 
@@ -112,11 +114,11 @@ void step_table(std::ostringstream& md, const json& summary) {
 // there is none.
 std::string margin_text(const json& m, const char* key) {
   const json v = m.value(key, json(nullptr));
-  return v.is_null() ? std::string("∞") : short_number(v);
+  return v.is_null() ? std::string("∞") : cell_number(v);
 }
 std::string crossover_text(const json& m, const char* key) {
   const json v = m.value(key, json(nullptr));
-  return v.is_number() && v.get<double>() > 0 ? short_number(v) : std::string("none");
+  return v.is_number() && v.get<double>() > 0 ? cell_number(v) : std::string("none");
 }
 
 void margin_table(std::ostringstream& md, const json& margins) {
@@ -131,13 +133,13 @@ void margin_table(std::ostringstream& md, const json& margins) {
     const json lower = m.value("gain_margin_lower_db", json(nullptr));
     md << "| " << m.value("input", std::string("?")) << " | "
        << margin_text(m, "gain_margin_upper_db") << " | "
-       << (lower.is_null() ? std::string("−∞") : short_number(lower)) << " | "
+       << (lower.is_null() ? std::string("−∞") : cell_number(lower)) << " | "
        << margin_text(m, "phase_margin_deg") << " | "
        << crossover_text(m, "phase_crossover_rad_s") << " | "
        << crossover_text(m, "gain_crossover_rad_s") << " |";
     if (disk)
-      md << " " << short_number(m.value("disk_gain_margin_db", json(nullptr))) << " | "
-         << short_number(m.value("disk_phase_margin_deg", json(nullptr))) << " |";
+      md << " " << cell_number(m.value("disk_gain_margin_db", json(nullptr))) << " | "
+         << cell_number(m.value("disk_phase_margin_deg", json(nullptr))) << " |";
     md << "\n";
   }
   md << "\n";
@@ -145,7 +147,7 @@ void margin_table(std::ostringstream& md, const json& margins) {
 
 void design_markdown(std::ostringstream& md, const std::string& optimizer, const json& best) {
   md << "#### " << optimizer << " (run " << best["run"] << ", value "
-     << short_number(best["value"]) << ")\n\n";
+     << cell_number(best["value"]) << ")\n\n";
   const json* block = best.contains("description") ? controller_block(best["description"]) : nullptr;
   if (!block) {
     std::string outcome = "?";
@@ -184,9 +186,14 @@ int step_samples(const json& controller) {
   constexpr int fewest = 100, most = 10000;
   const Eigen::MatrixXd phi = named_matrix_values(controller["matrices"]["Phi"]);
   if (phi.rows() == 0 || phi.rows() != phi.cols()) return fewest;
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(phi, false);
-  if (solver.info() != Eigen::Success) return most;
-  const double radius = solver.eigenvalues().cwiseAbs().maxCoeff();
+  // The control library's eigenvalues (Eigen's EigenSolver, compiled there
+  // once): throws NumericalError when the QR iteration fails.
+  double radius = 0.0;
+  try {
+    radius = control::eigenvalues(phi).cwiseAbs().maxCoeff();
+  } catch (const NumericalError&) {
+    return most;
+  }
   if (!(radius < 1.0)) return most;
   if (radius <= 0.0) return fewest;
   // |lambda|^k = exp(-k dt / tau): 8 tau are 8 / -ln|lambda| samples.
@@ -249,7 +256,7 @@ json controller_summary(const json& controller) {
   summary["step_info"] = info;
   summary["step_info_source"] = "measured by the report on the ZOH closed loop, " +
                                 std::to_string(samples) + " samples of dt = " +
-                                short_number(controller["dt"].get<double>()) + " s";
+                                cell_number(controller["dt"].get<double>()) + " s";
   return summary;
 }
 

@@ -12,5 +12,6 @@ add_library(optbench_sysid STATIC
   sysid_problem.cpp)
 target_link_libraries(optbench_sysid PUBLIC optbench_core optbench_heli_model optbench_control
   PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
-# Eigen's dynamic-size eigenvalue solver: a translation unit of its own.
-set_source_files_properties(generator.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# generator.cpp takes its eigenvalues from the control library
+# (control::eigenvalues, Eigen's EigenSolver compiled once there), so it is
+# light enough for the unity batch.

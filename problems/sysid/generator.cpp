@@ -6,9 +6,9 @@
 #include <numbers>
 #include <sstream>
 
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 
+#include "optbench/control/control.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/core/rng.hpp"
 #include "optbench/problems/sysid/discretise.hpp"
@@ -61,7 +61,8 @@ double closed_loop_radius(const Eigen::MatrixXd& phi, const Eigen::MatrixXd& gam
     for (int j = 1; j < delay; ++j)
       big.block(n + m * j, n + m * (j - 1), m, m) = Eigen::MatrixXd::Identity(m, m);
   }
-  return big.eigenvalues().cwiseAbs().maxCoeff();
+  // The control library's eigenvalues (Eigen's EigenSolver, compiled there once).
+  return control::eigenvalues(big).cwiseAbs().maxCoeff();
 }
 
 void check_options(const GeneratorOptions& o) {

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "optbench/control/control.hpp"
 #include "optbench/core/rng.hpp"
 #include "optbench/control/detail/kernels.hpp"
 
@@ -13,9 +14,9 @@ namespace {
 namespace cd = optbench::control::detail;
 using Dyn = Eigen::MatrixXd;
 
+// Eigen's EigenSolver, through the control library (compiled there once).
 double eigen_max_real(const Dyn& a) {
-  const Eigen::EigenSolver<Dyn> solver(a, /*computeEigenvectors=*/false);
-  return solver.eigenvalues().real().maxCoeff();
+  return optbench::control::eigenvalues(a).real().maxCoeff();
 }
 
 Dyn random_matrix(optbench::Rng& rng, int n, double scale) {
