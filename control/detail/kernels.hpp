@@ -78,10 +78,9 @@ struct SignIterationSettings {
 // Step k of partial pivoting over rows k..n-1 (Higham 2002, section 9.1): the
 // row p with the largest |a(p, k)| (the first of equals) is swapped into row
 // k; `largest` = |a(k, k)| after the swap. Returns p, or -1 (nothing swapped)
-// when that pivot is zero or not finite.
-// The largest |a(i, k)| is found first by a (vectorised) maximum and then
-// its first row by an equality scan: the same row as a running comparison,
-// without a branch whose outcome changes with the data.
+// when that pivot is zero or not finite. The largest magnitude is found by a
+// (vectorised) maximum and then its first row by an equality scan: the row
+// a running comparison would pick, without a data-dependent branch per row.
 template <class Dense>
 int partial_pivot(Dense& a, int k, int n, double& largest) {
   largest = a.col(k).segment(k, n - k).cwiseAbs().maxCoeff();
@@ -213,19 +212,11 @@ Eigen::Matrix<double, N, M> solve_general(const Eigen::Matrix<double, N, N>& a,
     if (gauss_jordan_inverse_padded<padded_rows(N), N>(inverse, unused, false)) {
       Eigen::Matrix<double, N, M> x;
       if constexpr (N <= 24 && M != Eigen::Dynamic) {
-        const bool done =
-            small_gemm(N, N, M, inverse.data(), inverse.outerStride(), b.data(), N, x.data(), N);
-        if constexpr (small_gemm_inline) {
+        if (small_gemm(N, N, M, inverse.data(), inverse.outerStride(), b.data(), N, x.data(), N))
           return x;
-        } else {
-          if (done) return x;
-          x.noalias() = inverse.template topRows<N>() * b;
-          return x;
-        }
-      } else {
-        x.noalias() = inverse.template topRows<N>() * b;
-        return x;
       }
+      x.noalias() = inverse.template topRows<N>() * b;
+      return x;
     }
   }
   return Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>(a).solve(b);
@@ -587,16 +578,9 @@ Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
                                            const Eigen::Matrix<double, N, N>& b) {
   if constexpr (N != Eigen::Dynamic && N <= 24) {
     Eigen::Matrix<double, N, N> c;
-    const bool done = small_gemm(N, N, N, a.data(), N, b.data(), N, c.data(), N);
-    if constexpr (small_gemm_inline) {
-      return c;
-    } else {
-      if (done) return c;
-      return a * b;
-    }
-  } else {
-    return a * b;
+    if (small_gemm(N, N, N, a.data(), N, b.data(), N, c.data(), N)) return c;
   }
+  return a * b;
 }
 
 // Matrix exponential by scaling and squaring with diagonal Pade approximants

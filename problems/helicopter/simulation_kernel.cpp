@@ -292,15 +292,13 @@ void block_starts(const M20& phi_block, const M20x3& x_ss, int blocks, BlockStar
 double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
                   const BlockStarts& starts, int blocks) {
   M20 input_gram;
-  if constexpr (control::detail::small_gemm_inline) {
+  // Builds below AVX-512 use the processor's dot-product kernel where it has
+  // AVX2 + FMA or AVX-512 (Eigen's SSE2 product was 7 % of a stable
+  // evaluation); AVX-512 builds keep Eigen's product.
+  if (control::detail::small_gemm_inline ||
+      !control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n, inputs.data(),
+                                  4 * b, input_gram.data(), n))
     input_gram.noalias() = inputs.transpose() * inputs;
-  } else {
-    // The processor's dot-product kernel where it has AVX2 + FMA or
-    // AVX-512 (Eigen's SSE2 product was 7 % of a stable evaluation).
-    if (!control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n,
-                                    inputs.data(), 4 * b, input_gram.data(), n))
-      input_gram.noalias() = inputs.transpose() * inputs;
-  }
   Eigen::Matrix<double, 4, n> input_sum = inputs.topRows<4>();
   for (int j = 1; j < b; ++j) input_sum += inputs.middleRows<4>(4 * j);
   M20x3 linear;  // column e: 2 (sum_j C_d Phi^j)' d_e
