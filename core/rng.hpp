@@ -29,17 +29,7 @@ class Rng {
     for (auto& word : state_) word = splitmix64(sm);
   }
 
-  std::uint64_t next_u64() {
-    const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
-    const std::uint64_t t = state_[1] << 17;
-    state_[2] ^= state_[0];
-    state_[3] ^= state_[1];
-    state_[1] ^= state_[2];
-    state_[0] ^= state_[3];
-    state_[2] ^= t;
-    state_[3] = rotl(state_[3], 45);
-    return result;
-  }
+  std::uint64_t next_u64() { return step(state_[0], state_[1], state_[2], state_[3]); }
 
   // Uniform on [0, 1): the top 53 bits scaled by 2^-53.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
@@ -55,14 +45,7 @@ class Rng {
   void fill_uniform32(double* out, std::ptrdiff_t n) {
     std::uint64_t s0 = state_[0], s1 = state_[1], s2 = state_[2], s3 = state_[3];
     for (std::ptrdiff_t k = 0; k < n; k += 2) {
-      const std::uint64_t result = rotl(s1 * 5, 7) * 9;
-      const std::uint64_t t = s1 << 17;
-      s2 ^= s0;
-      s3 ^= s1;
-      s1 ^= s2;
-      s0 ^= s3;
-      s2 ^= t;
-      s3 = rotl(s3, 45);
+      const std::uint64_t result = step(s0, s1, s2, s3);
       out[k] = static_cast<double>(result & 0xFFFFFFFFULL) * 0x1.0p-32;
       if (k + 1 < n) out[k + 1] = static_cast<double>(result >> 32) * 0x1.0p-32;
     }
@@ -110,6 +93,20 @@ class Rng {
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  // One xoshiro256** step on the four state words: returns the output and
+  // advances the state.
+  static std::uint64_t step(std::uint64_t& s0, std::uint64_t& s1, std::uint64_t& s2,
+                            std::uint64_t& s3) {
+    const std::uint64_t result = rotl(s1 * 5, 7) * 9;
+    const std::uint64_t t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = rotl(s3, 45);
+    return result;
+  }
   std::array<std::uint64_t, 4> state_{};
   double spare_ = 0.0;
   bool has_spare_ = false;

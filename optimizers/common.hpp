@@ -32,10 +32,10 @@ void clamp_to(const Bounds& bounds, Column&& x) {
 // the box is put halfway between the parent's component and the violated
 // bound (Price, Storn & Lampinen, "Differential Evolution: A Practical
 // Approach", Springer 2005, sec. 4.4; also JADE and SHADE).
+// Written as selections: in a crossover loop a branch on whether the mutant
+// left the box would be taken unpredictably.
 inline double midpoint_repair(double v, double parent, double lo, double hi) {
-  if (v < lo) return 0.5 * (parent + lo);
-  if (v > hi) return 0.5 * (parent + hi);
-  return v;
+  return v < lo ? 0.5 * (parent + lo) : (v > hi ? 0.5 * (parent + hi) : v);
 }
 
 // An index in [0, n) other than i, a and b (-1 for an unused one), drawn by

@@ -119,9 +119,7 @@ inline void binomial_crossover(const double* x, Eigen::Index d, Eigen::Index jra
     for (Eigen::Index k = 0; k < n; ++k) {
       const Eigen::Index j = first + k;
       const double xj = x[j];
-      const double v = mutant(j);
-      const double repaired =
-          v < lo[j] ? 0.5 * (xj + lo[j]) : (v > hi[j] ? 0.5 * (xj + hi[j]) : v);
+      const double repaired = midpoint_repair(mutant(j), xj, lo[j], hi[j]);
       out[j] = u[k] < cr ? repaired : xj;
     }
   }
