@@ -350,12 +350,23 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
     else inverted = gauss_jordan_inverse_padded<Rows, H>(next, log_abs_det, scaling);
     if (!inverted) return CareStatus::singular_iterate;
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
+    // ||Z_k^-1||, for the error estimate below (only once scaling is off).
+    const double inverse_norm = scaling ? 0.0 : norm1(next);
     next *= 0.5 / c;
     next.noalias() += (0.5 * c) * work;
     if (!all_finite(next)) return CareStatus::non_finite;
-    const double change = norm1(next - work) / norm1(next);
+    const double next_norm = norm1(next);
+    const double step = norm1(next - work);
+    const double change = step / next_norm;
     work.swap(next);
-    if (change <= settings.tolerance || final_step) {
+    // Unscaled Newton: Z_{k+1} - S = Z_k^-1 (Z_k - S)^2 / 2, and ||Z_k - S|| is
+    // about ||Z_{k+1} - Z_k|| once converging, so the relative error of Z_{k+1}
+    // is about ||Z_k^-1|| step^2 / (2 ||Z_{k+1}||): below the tolerance, Z_{k+1}
+    // is accepted without the step that would only confirm it (Higham,
+    // "Functions of Matrices", SIAM 2008, section 5.8).
+    const bool predicted_converged =
+        !scaling && 0.5 * inverse_norm * step * step <= settings.tolerance * next_norm;
+    if (change <= settings.tolerance || final_step || predicted_converged) {
       converged = true;
       break;
     }

@@ -292,11 +292,10 @@ void block_starts(const M20& phi_block, const M20x3& x_ss, int blocks, BlockStar
 double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
                   const BlockStarts& starts, int blocks) {
   M20 input_gram;
-  // Builds below AVX-512 use the processor's dot-product kernel where it has
-  // AVX2 + FMA or AVX-512 (Eigen's SSE2 product was 7 % of a stable
-  // evaluation); AVX-512 builds keep Eigen's product.
-  if (control::detail::small_gemm_inline ||
-      !control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n, inputs.data(),
+  // The processor's symmetric dot-product kernel where it has AVX2 + FMA or
+  // AVX-512 (half the multiply-adds of a general product; Eigen's product
+  // was 7 % of a stable evaluation in SSE2 and 5 % in AVX-512 builds).
+  if (!control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n, inputs.data(),
                                   4 * b, input_gram.data(), n))
     input_gram.noalias() = inputs.transpose() * inputs;
   Eigen::Matrix<double, 4, n> input_sum = inputs.topRows<4>();

@@ -240,3 +240,42 @@ TEST(LogOfProduct, MatchesTheSumOfLogarithmsWithoutOverflow) {
   EXPECT_NEAR(cd::log_of_product(tiny, 3), std::log(std::numeric_limits<double>::denorm_min()) +
                                                std::log(0.5), 1e-12);
 }
+
+// The sign iteration stops once its own error estimate is below the
+// tolerance (Higham 2008, section 5.8): the P it returns must be as accurate
+// as the one from a tolerance a hundred times smaller, which takes the
+// extra steps.
+TEST(CareSignFunction, StoppingOnTheErrorEstimateKeepsRoundingAccuracy) {
+  using M11 = Eigen::Matrix<double, 11, 11>;
+  using B11 = Eigen::Matrix<double, 11, 3>;
+  optbench::Rng rng(29);
+  int solved = 0, fewer = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const M11 a = random_matrix(rng, 11, std::pow(10.0, trial % 3 - 1));
+    const B11 b = Dyn(random_matrix(rng, 11, 1.0).leftCols(3));
+    const M11 c = random_matrix(rng, 11, 1.0);
+    const M11 q = c.transpose() * c + 1e-3 * M11::Identity();
+    const Eigen::Matrix3d r = Eigen::Matrix3d::Identity() * std::pow(10.0, trial % 5 - 2);
+    M11 p, p_strict, g;
+    int iterations = 0, strict_iterations = 0;
+    if (cd::care_sign_function<11, 3>(a, b, q, r, p, g, iterations) != cd::CareStatus::ok)
+      continue;
+    cd::SignIterationSettings strict;
+    strict.tolerance = 1e-15;
+    const auto strict_status =
+        cd::care_sign_function<11, 3>(a, b, q, r, p_strict, g, strict_iterations, strict);
+    ASSERT_EQ(strict_status, cd::CareStatus::ok) << trial;
+    ++solved;
+    if (iterations < strict_iterations) ++fewer;
+    // P agrees with the strict solution to well within the conditioning of
+    // these random problems, and its residual is as small up to a factor
+    // (measured: median ratio 1.0, largest 2.9 over these trials).
+    EXPECT_LE((p - p_strict).cwiseAbs().maxCoeff(), 1e-10 * p_strict.cwiseAbs().maxCoeff())
+        << trial;
+    EXPECT_LE(cd::care_relative_residual<11>(a, g, q, p),
+              4.0 * cd::care_relative_residual<11>(a, g, q, p_strict) + 1e-14)
+        << trial;
+  }
+  EXPECT_GE(solved, 150);
+  EXPECT_GT(fewer, 0);  // the estimate does stop some of them earlier
+}
