@@ -43,8 +43,8 @@ bool small_gemm_with(KernelSet set, int rows, int depth, int cols, const double*
 // pairwise sum of the lanes; the AVX2 set gives the same bits), computed
 // once for the upper triangle and mirrored, so G is exactly symmetric.
 // Returns false, G untouched, for the portable set or a set this processor
-// does not run. The AVX-512 builds have no inline counterpart (they keep
-// Eigen's product).
+// does not run. The AVX-512 builds call it too (it has no inline
+// counterpart), so every build with AVX2 + FMA or AVX-512F gets the same G.
 bool gram_with(KernelSet set, int depth, int n, const double* a, long lda, double* g, long ldg);
 
 enum class Dispatched { unavailable, refused, done };
