@@ -47,7 +47,11 @@ endif()
 # OPTBENCH_UNITY_BATCH files, one translation unit per batch, so the heavy
 # headers every file includes (nlohmann/json, Eigen, GoogleTest, CLI11) are
 # parsed, and their inline functions instantiated and optimised, once per
-# batch instead of once per file (results/build.md). The translation units
+# batch instead of once per file (results/build.md). 16 files per batch puts
+# every target in one batch (the harness library has 16 sources, the
+# optbench executable 13): the larger batches compile in less time in all
+# than batches of 8, most where each file instantiates the same templates
+# (CLI11 in the commands, nlohmann/json in the harness). The translation units
 # that instantiate the numerical kernels of control/detail/kernels.hpp stay
 # on their own (SKIP_UNITY_BUILD_INCLUSION where they are listed): they are
 # the longest compiles, so alone they spread over the cores, and their code
@@ -55,7 +59,7 @@ endif()
 # translation unit per file (e.g. to check that each file includes what it
 # uses).
 option(OPTBENCH_UNITY "Unity build: compile each target's sources in batches" ON)
-set(OPTBENCH_UNITY_BATCH 8 CACHE STRING "Source files per unity translation unit")
+set(OPTBENCH_UNITY_BATCH 16 CACHE STRING "Source files per unity translation unit")
 set(CMAKE_UNITY_BUILD ${OPTBENCH_UNITY})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE ${OPTBENCH_UNITY_BATCH})
 include(cmake/pch.cmake)

@@ -11,9 +11,8 @@ add_executable(optbench
   run_command.cpp
   status_command.cpp
   report_command.cpp
-  schema_command.cpp
-  $<TARGET_OBJECTS:optbench_ma2017_commands>)
-target_link_libraries(optbench PRIVATE optbench_harness optbench_ma2017 CLI11::CLI11
+  schema_command.cpp)
+target_link_libraries(optbench PRIVATE optbench_harness optbench_ma2017_commands CLI11::CLI11
   optbench_warnings)
 if(TARGET optbench_harness_mpi)
   target_link_libraries(optbench PRIVATE optbench_harness_mpi)

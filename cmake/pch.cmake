@@ -17,11 +17,18 @@
 # With ccache, CMake's precompiled headers need ccache's "pch_defines" and
 # "time_macros" sloppiness (set in the launcher by the top-level
 # CMakeLists.txt); CMake includes the header with -include, so GCC needs no
-# -fpch-preprocess. Off by default for other compilers: clang checks the
-# macros of every compile against its precompiled header, and the test
-# executables define their own.
+# -fpch-preprocess. On by default with GCC and clang (the sanitizer stage,
+# scripts/sanitize.sh). Clang, like GCC, needs one header per
+# position-independence setting; it refuses a header whose own command-line
+# macros a compile lacks or defines differently, but accepts macros the header
+# did not see: the two hosts, optbench_core and bbob_tests, define none, so
+# every library and test executable, with its own definitions, can use them.
+# CMake precompiles with -fpch-instantiate-templates: the templates the
+# headers use are instantiated once, in the header. With clang the headers
+# are written without a time stamp (-fno-pch-timestamp), as ccache requires
+# to cache the compiles that use them.
 set(_optbench_pch_default OFF)
-if(CMAKE_CXX_COMPILER_ID STREQUAL GNU)
+if(CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang)$")
   set(_optbench_pch_default ON)
 endif()
 option(OPTBENCH_PCH "Precompiled headers for the common heavy headers" ${_optbench_pch_default})
@@ -53,6 +60,11 @@ function(optbench_precompile_headers)
   if(TARGET bbob_tests)
     set(test_host bbob_tests)
     target_precompile_headers(${test_host} PRIVATE ${OPTBENCH_PCH_HEADERS} <gtest/gtest.h>)
+  endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL Clang)
+    foreach(host optbench_core ${test_host})
+      target_compile_options(${host} PRIVATE "SHELL:-Xclang -fno-pch-timestamp")
+    endforeach()
   endif()
   optbench_targets_below(${PROJECT_SOURCE_DIR} targets)
   foreach(target IN LISTS targets)

@@ -64,9 +64,6 @@ endif()
 # translation unit of its own). controller_report.cpp, in the batch, takes its
 # eigenvalues from the control library (Eigen's EigenSolver compiled once there).
 set_source_files_properties(${OPTBENCH_VERSION_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-# export_coco.cpp and export_ioh.cpp each define safe() in an anonymous
-# namespace: the former is compiled on its own.
-set_source_files_properties(export_coco.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # GCC's -Wsubobject-linkage fires when a class with linkage has a member of
 # an anonymous-namespace type and is defined in a file other than the main
 # file, which is meant to catch such types in headers. In a unity batch every

@@ -37,7 +37,8 @@ bool try_flock(int fd, int operation, const fs::path& path) {
   return true;
 }
 
-std::string read_text(const fs::path& path) {
+// The file's text without trailing newlines and spaces.
+std::string read_trimmed(const fs::path& path) {
   std::ifstream in(path);
   std::stringstream buffer;
   buffer << in.rdbuf();
@@ -97,7 +98,7 @@ std::string lock_holder(const fs::path& lock_file) {
   const bool free = ::flock(fd, LOCK_SH | LOCK_NB) == 0;
   ::close(fd);  // releases the probe's lock
   if (free) return {};
-  const std::string text = read_text(lock_file);
+  const std::string text = read_trimmed(lock_file);
   return text.empty() ? "a process that did not record itself" : text;
 }
 
@@ -109,7 +110,7 @@ DirectoryLock::DirectoryLock(const fs::path& dir, std::optional<Shard> shard)
   try {
     if (!shard_) {
       if (!try_flock(main_fd_, LOCK_EX, main_file)) {
-        std::string holder = read_text(main_file);
+        std::string holder = read_trimmed(main_file);
         if (holder.empty()) holder = "the shards of a job array (see " + dir.string() +
                                      "/.lock.shard-*)";
         throw ConfigError("--out '" + dir.string() + "' is being written by another optbench " +
@@ -122,13 +123,14 @@ DirectoryLock::DirectoryLock(const fs::path& dir, std::optional<Shard> shard)
     if (!try_flock(main_fd_, LOCK_SH, main_file))
       throw ConfigError("--shard " + std::to_string(shard_->index + 1) + "/" +
                         std::to_string(shard_->count) + ": --out '" + dir.string() +
-                        "' is being written by a whole (unsharded) run: " + read_text(main_file));
+                        "' is being written by a whole (unsharded) run: " +
+                        read_trimmed(main_file));
     const fs::path shard_file = dir / shard_file_name(*shard_);
     shard_fd_ = open_lock_file(shard_file);
     if (!try_flock(shard_fd_, LOCK_EX, shard_file))
       throw ConfigError("--shard " + std::to_string(shard_->index + 1) + "/" +
                         std::to_string(shard_->count) + " is already running into '" +
-                        dir.string() + "': " + read_text(shard_file));
+                        dir.string() + "': " + read_trimmed(shard_file));
     write_holder(shard_fd_, "shard " + std::to_string(shard_->index + 1) + " of " +
                                 std::to_string(shard_->count));
     // Under the suite lock, so two partitions starting together cannot both pass.

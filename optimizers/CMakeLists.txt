@@ -12,6 +12,8 @@ add_library(optbench_optimizers STATIC
   registry.cpp)
 add_library(optbench::optimizers ALIAS optbench_optimizers)
 target_link_libraries(optbench_optimizers PUBLIC optbench_core PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
-# Each optimiser's file names its steps configure() and run() in an anonymous
-# namespace: one translation unit per file, no unity batches.
-set_target_properties(optbench_optimizers PROPERTIES UNITY_BUILD OFF)
+# The light optimisers and the registry are compiled in one unity batch (each
+# optimiser's file names its steps configure() and run() inside a namespace of
+# its own). CMA-ES, which instantiates Eigen's symmetric eigensolver, the
+# longest compile of the library, is its own translation unit beside the batch.
+set_source_files_properties(cmaes/cmaes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -10,6 +10,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace abc {
 
 void configure(Parameters& params) {
   // Preset defaults for what was not given explicitly.
@@ -111,6 +114,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   }
 }
 
+}  // namespace abc
 }  // namespace
 
 RegistryEntry<Optimizer> abc_optimizer_entry() {
@@ -125,7 +129,7 @@ RegistryEntry<Optimizer> abc_optimizer_entry() {
         ParameterSpec::integer("limit", 0, 0, 100000000,
                                "failed trials before a source is abandoned; 0 means SN*D"),
       },
-      configure, run});
+      abc::configure, abc::run});
 }
 
 }  // namespace optbench

@@ -11,6 +11,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace de {
 
 void configure(Parameters& params) {
   if (params.choice("preset") == "paper") {
@@ -92,6 +95,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   });
 }
 
+}  // namespace de
 }  // namespace
 
 RegistryEntry<Optimizer> de_optimizer_entry() {
@@ -113,7 +117,7 @@ RegistryEntry<Optimizer> de_optimizer_entry() {
         ParameterSpec::real("p", 0.05, 0.0, 1.0,
                             "currenttopbest1bin: pbest among the best max(1, round(p * NP))"),
       },
-      configure, run});
+      de::configure, de::run});
 }
 
 }  // namespace optbench

@@ -11,6 +11,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace ga {
 
 void configure(Parameters& params) {
   if (params.choice("preset") == "paper") {
@@ -133,6 +136,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   evolve_generations(evaluator, offspring, offspring_values, breed, select);
 }
 
+}  // namespace ga
 }  // namespace
 
 RegistryEntry<Optimizer> ga_optimizer_entry() {
@@ -154,7 +158,7 @@ RegistryEntry<Optimizer> ga_optimizer_entry() {
         ParameterSpec::integer("elites", 1, 0, 100000, "best individuals copied unchanged"),
         ParameterSpec::integer("tournament", 2, 1, 100000, "tournament size"),
       },
-      configure, run});
+      ga::configure, ga::run});
 }
 
 }  // namespace optbench

@@ -11,6 +11,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace jade {
 
 void configure(Parameters& params) {
   require_population(params, "jade", 4,
@@ -71,6 +74,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   }
 }
 
+}  // namespace jade
 }  // namespace
 
 RegistryEntry<Optimizer> jade_optimizer_entry() {
@@ -86,7 +90,7 @@ RegistryEntry<Optimizer> jade_optimizer_entry() {
                             "pbest fraction: pbest among the best max(1, round(p * NP))"),
         ParameterSpec::choice("archive", {"on", "off"}, "external archive of replaced parents (size NP)"),
       },
-      configure, run});
+      jade::configure, jade::run});
 }
 
 }  // namespace optbench

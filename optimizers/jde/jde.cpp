@@ -11,6 +11,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace jde {
 
 // The restart threshold on max f - min f over the population: CMA-ES's
 // TolFun (Hansen 2016, Appendix B.3), as in cmaes.
@@ -125,6 +128,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   }
 }
 
+}  // namespace jde
 }  // namespace
 
 RegistryEntry<Optimizer> jde_optimizer_entry() {
@@ -150,7 +154,7 @@ RegistryEntry<Optimizer> jde_optimizer_entry() {
                               "restart from a new uniform population once all values lie "
                               "within 1e-12 of each other"),
       },
-      configure, run});
+      jde::configure, jde::run});
 }
 
 }  // namespace optbench

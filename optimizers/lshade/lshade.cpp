@@ -12,6 +12,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace lshade {
 
 void configure(Parameters& params) {
   const long population = params.integer("population");
@@ -143,6 +146,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   }
 }
 
+}  // namespace lshade
 }  // namespace
 
 RegistryEntry<Optimizer> lshade_optimizer_entry() {
@@ -161,7 +165,7 @@ RegistryEntry<Optimizer> lshade_optimizer_entry() {
                             "pbest fraction: pbest among the best max(2, round(p * NP))"),
         ParameterSpec::integer("memory", 6, 1, 1000, "H, success-history memory slots"),
       },
-      configure, run});
+      lshade::configure, lshade::run});
 }
 
 }  // namespace optbench

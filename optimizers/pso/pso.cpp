@@ -10,6 +10,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace pso {
 
 void configure(Parameters& params) {
   if (params.choice("preset") == "paper" && !params.given("topology"))
@@ -98,6 +101,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   evolve_generations(evaluator, x, values, move_swarm, update_personal_bests);
 }
 
+}  // namespace pso
 }  // namespace
 
 RegistryEntry<Optimizer> pso_optimizer_entry() {
@@ -119,7 +123,7 @@ RegistryEntry<Optimizer> pso_optimizer_entry() {
         ParameterSpec::real("c2", 1.49618, 0.0, 10.0, "social acceleration"),
         ParameterSpec::real("vmax", 0.5, 1e-6, 10.0, "velocity clamp as a fraction of the box width"),
       },
-      configure, run});
+      pso::configure, pso::run});
 }
 
 }  // namespace optbench

@@ -8,6 +8,9 @@
 
 namespace optbench {
 namespace {
+// This optimiser's steps, named apart from the other optimisers' (which
+// are compiled in the same unity batch).
+namespace random_search {
 
 void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const Bounds& bounds = evaluator.bounds();
@@ -26,6 +29,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   }
 }
 
+}  // namespace random_search
 }  // namespace
 
 RegistryEntry<Optimizer> random_optimizer_entry() {
@@ -35,7 +39,7 @@ RegistryEntry<Optimizer> random_optimizer_entry() {
       {
         ParameterSpec::integer("batch", 100, 1, 1000000, "candidates drawn and evaluated per iteration"),
       },
-      {}, run});
+      {}, random_search::run});
 }
 
 }  // namespace optbench

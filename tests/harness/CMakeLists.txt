@@ -10,9 +10,6 @@ if(TARGET optbench_harness_mpi AND MPIEXEC_EXECUTABLE)
     OPTBENCH_MPIRUN="${MPIEXEC_EXECUTABLE}")
 endif()
 
-# Outside JSON and number parsing limits (harness/json_io).
-optbench_test(json_io_tests LINK optbench_harness SOURCES json_io_test.cpp)
-
 # The plugin loader, with test plugins built as shared modules.
 foreach(plugin good_plugin wrong_abi_plugin not_a_plugin)
   add_library(optbench_test_${plugin} MODULE plugins/${plugin}.cpp)
@@ -28,22 +25,16 @@ target_compile_definitions(plugin_tests PRIVATE
   OPTBENCH_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:optbench_test_wrong_abi_plugin>"
   OPTBENCH_TEST_NOT_A_PLUGIN="$<TARGET_FILE:optbench_test_not_a_plugin>")
 
-# The convergence recorder's bounded per-iteration trace.
-optbench_test(convergence_tests LINK optbench_harness SOURCES convergence_test.cpp)
-# A report where every value is a penalty.
-optbench_test(report_penalty_tests LINK optbench_harness SOURCES report_penalty_test.cpp)
-
-# The report of control suites: best controllers, step metrics, step responses.
-optbench_test(report_controller_tests LINK optbench_harness SOURCES report_controller_test.cpp)
-
-# The run record (RunResult inside RunRecord, controller block), suites as parsed JSON.
-optbench_test(run_record_tests LINK optbench_harness SOURCES run_record_test.cpp)
-# optimize --out and run --threads through the optbench executable.
-optbench_test(record_cli_tests LINK optbench_harness SOURCES record_cli_test.cpp)
-add_dependencies(record_cli_tests optbench)
-target_compile_definitions(record_cli_tests PRIVATE OPTBENCH_BIN="$<TARGET_FILE:optbench>")
-# failed_run_test.cpp and distributed_test.cpp define helpers of the same
-# names as runner_test.cpp's (fresh_dir, results_of, quiet) in anonymous
-# namespaces: each is compiled on its own, outside the unity batch.
-set_source_files_properties(failed_run_test.cpp distributed_test.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The run records and what is read from and made of them, one executable
+# (a unity batch): JSON input and number parsing limits (json_io_test), the
+# convergence recorder's bounded per-iteration trace (convergence_test), the
+# run record and suites as parsed JSON (run_record_test), optimize --out and
+# run --threads through the optbench executable (record_cli_test), a report
+# where every value is a penalty (report_penalty_test) and the report of
+# control suites: best controllers, step metrics, step responses
+# (report_controller_test).
+optbench_test(harness_record_tests LINK optbench_harness
+  SOURCES json_io_test.cpp convergence_test.cpp run_record_test.cpp record_cli_test.cpp
+  report_penalty_test.cpp report_controller_test.cpp)
+add_dependencies(harness_record_tests optbench)
+target_compile_definitions(harness_record_tests PRIVATE OPTBENCH_BIN="$<TARGET_FILE:optbench>")

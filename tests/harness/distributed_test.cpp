@@ -47,7 +47,7 @@ json suite_json(int runs) {
 
 using optbench::testing::ScratchDir;
 
-ScratchDir fresh_dir(const std::string& name) {
+ScratchDir distributed_dir(const std::string& name) {
   return ScratchDir("optbench_distributed_test_" + name);
 }
 
@@ -64,7 +64,7 @@ std::map<std::string, fs::file_time_type> times_of(const fs::path& dir) {
   return out;
 }
 
-RunnerOptions quiet(int threads = 2) {
+RunnerOptions quiet_runner(int threads = 2) {
   RunnerOptions o;
   o.threads = threads;
   o.quiet = true;
@@ -104,11 +104,11 @@ TEST(Shards, PartitionTheSuiteDeterministically) {
 
 TEST(Shards, ThreeShardsIntoOneDirectoryEqualTheWholeSuite) {
   const Suite suite = parse_suite(suite_json(5));
-  const auto whole = fresh_dir("whole"), sharded = fresh_dir("sharded");
-  EXPECT_EQ(run_suite(suite, whole, quiet()).completed, 20);
+  const auto whole = distributed_dir("whole"), sharded = distributed_dir("sharded");
+  EXPECT_EQ(run_suite(suite, whole, quiet_runner()).completed, 20);
   int total = 0;
   for (int i = 0; i < 3; ++i) {
-    RunnerOptions o = quiet(1);
+    RunnerOptions o = quiet_runner(1);
     o.shard = Shard{i, 3};
     const auto s = run_suite(suite, sharded, o);
     EXPECT_EQ(s.selected, i == 2 ? 6 : 7);
@@ -117,7 +117,7 @@ TEST(Shards, ThreeShardsIntoOneDirectoryEqualTheWholeSuite) {
   EXPECT_EQ(total, 20);
   EXPECT_EQ(results_of(whole), results_of(sharded));
   // A resumed shard has nothing left to do.
-  RunnerOptions again = quiet(1);
+  RunnerOptions again = quiet_runner(1);
   again.shard = Shard{0, 3};
   again.resume = true;
   const auto s = run_suite(suite, sharded, again);
@@ -126,12 +126,12 @@ TEST(Shards, ThreeShardsIntoOneDirectoryEqualTheWholeSuite) {
 }
 
 TEST(GrowSuite, MoreRunsAndAnOptimizerRunOnlyTheNewJobs) {
-  const auto dir = fresh_dir("grow"), straight = fresh_dir("grow_straight");
-  EXPECT_EQ(run_suite(parse_suite(suite_json(5)), dir, quiet()).completed, 20);
+  const auto dir = distributed_dir("grow"), straight = distributed_dir("grow_straight");
+  EXPECT_EQ(run_suite(parse_suite(suite_json(5)), dir, quiet_runner()).completed, 20);
   const auto kept = times_of(dir);
 
   // 5 -> 8 runs: 2 problems x 2 optimisers x 3 new runs.
-  RunnerOptions resume = quiet();
+  RunnerOptions resume = quiet_runner();
   resume.resume = true;
   const auto more_runs = run_suite(parse_suite(suite_json(8)), dir, resume);
   EXPECT_EQ(more_runs.completed, 12);
@@ -147,7 +147,7 @@ TEST(GrowSuite, MoreRunsAndAnOptimizerRunOnlyTheNewJobs) {
   // Every original file kept as it was, and the result equals a straight run.
   const auto after = times_of(dir);
   for (const auto& [path, time] : kept) EXPECT_EQ(after.at(path), time) << path;
-  run_suite(parse_suite(with_abc), straight, quiet());
+  run_suite(parse_suite(with_abc), straight, quiet_runner());
   EXPECT_EQ(results_of(dir), results_of(straight));
   // suite.json is the grown suite now.
   std::ifstream in(dir / "suite.json");
@@ -155,9 +155,9 @@ TEST(GrowSuite, MoreRunsAndAnOptimizerRunOnlyTheNewJobs) {
 }
 
 TEST(GrowSuite, ChangesThatInvalidateFilesAreRefusedNamingTheField) {
-  const auto dir = fresh_dir("refuse");
-  run_suite(parse_suite(suite_json(2)), dir, quiet());
-  RunnerOptions resume = quiet();
+  const auto dir = distributed_dir("refuse");
+  run_suite(parse_suite(suite_json(2)), dir, quiet_runner());
+  RunnerOptions resume = quiet_runner();
   resume.resume = true;
   const auto refused = [&](json changed, const std::string& field) {
     try {
@@ -186,7 +186,7 @@ TEST(GrowSuite, ChangesThatInvalidateFilesAreRefusedNamingTheField) {
   refused(dropped, "suite.optimizers['ga']");
   // Without --resume even a pure extension is refused (and says --resume).
   try {
-    run_suite(parse_suite(suite_json(3)), dir, quiet());
+    run_suite(parse_suite(suite_json(3)), dir, quiet_runner());
     ADD_FAILURE();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
@@ -194,14 +194,14 @@ TEST(GrowSuite, ChangesThatInvalidateFilesAreRefusedNamingTheField) {
 }
 
 TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
-  const auto dir = fresh_dir("defaults");
-  run_suite(parse_suite(suite_json(2)), dir, quiet());
+  const auto dir = distributed_dir("defaults");
+  run_suite(parse_suite(suite_json(2)), dir, quiet_runner());
   const auto before = results_of(dir);
   // ga's parameters as it runs them, every default written out: the same
   // experiment, accepted without --resume, every run's result unchanged.
   json written_out = suite_json(2);
   written_out["optimizers"][1]["parameters"] = optimizer_registry().make("ga", json::object())->parameters();
-  EXPECT_NO_THROW(run_suite(parse_suite(written_out), dir, quiet()));
+  EXPECT_NO_THROW(run_suite(parse_suite(written_out), dir, quiet_runner()));
   const auto after = results_of(dir);
   ASSERT_EQ(after.size(), before.size());
   for (const auto& [file, record] : before) {
@@ -214,11 +214,11 @@ TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
   json changed = suite_json(2);
   changed["optimizers"][1]["parameters"]["population"] =
       optimizer_registry().make("ga", json::object())->parameters()["population"].get<int>() + 2;
-  EXPECT_THROW(run_suite(parse_suite(changed), dir, quiet()), ConfigError);
+  EXPECT_THROW(run_suite(parse_suite(changed), dir, quiet_runner()), ConfigError);
 }
 
 TEST(DirectoryLock, SecondWriterIsRefusedNamingTheHolder) {
-  const auto dir = fresh_dir("lock");
+  const auto dir = distributed_dir("lock");
   const Suite suite = parse_suite(suite_json(1));
   // The holder is another process (flock is per open file, so a child).
   int ready[2];
@@ -234,25 +234,25 @@ TEST(DirectoryLock, SecondWriterIsRefusedNamingTheHolder) {
   char byte = 0;
   ASSERT_EQ(::read(ready[0], &byte, 1), 1);
   try {
-    run_suite(suite, dir, quiet());
+    run_suite(suite, dir, quiet_runner());
     ADD_FAILURE() << "a second writer ran";
   } catch (const ConfigError& e) {
     const std::string text = e.what();
     EXPECT_NE(text.find("pid " + std::to_string(child)), std::string::npos) << text;
     EXPECT_NE(text.find("host " + host_name()), std::string::npos) << text;
   }
-  RunnerOptions shard = quiet();
+  RunnerOptions shard = quiet_runner();
   shard.shard = Shard{0, 2};
   EXPECT_THROW(run_suite(suite, dir, shard), ConfigError);
   EXPECT_NE(directory_status(dir, suite).writers.find(std::to_string(child)), std::string::npos);
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);
   // The kernel dropped the dead holder's lock.
-  EXPECT_EQ(run_suite(suite, dir, quiet()).completed, 4);
+  EXPECT_EQ(run_suite(suite, dir, quiet_runner()).completed, 4);
 }
 
 TEST(DirectoryLock, ShardsShareTheDirectoryButNotAShardOrAPartition) {
-  const auto dir = fresh_dir("shard_lock");
+  const auto dir = distributed_dir("shard_lock");
   DirectoryLock one(dir, Shard{0, 3});
   DirectoryLock two(dir, Shard{1, 3});  // another shard of the same partition: fine
   EXPECT_FALSE(one.exclusive());
@@ -263,9 +263,9 @@ TEST(DirectoryLock, ShardsShareTheDirectoryButNotAShardOrAPartition) {
 }
 
 TEST(Status, CountsCompleteMissingFailedAndInvalid) {
-  const auto dir = fresh_dir("status");
+  const auto dir = distributed_dir("status");
   const Suite suite = parse_suite(suite_json(3));
-  RunnerOptions some = quiet();
+  RunnerOptions some = quiet_runner();
   some.only = {"sphere-3"};
   run_suite(suite, dir, some);
   // One truncated file, one stale temporary of a dead writer.
@@ -287,7 +287,7 @@ TEST(Status, CountsCompleteMissingFailedAndInvalid) {
   EXPECT_EQ(s.pairs[2].missing, 3);
   ASSERT_EQ(s.incomplete.size(), 7u);
   EXPECT_EQ(s.incomplete[0].rfind("sphere-3/ga/1: invalid", 0), 0u) << s.incomplete[0];
-  RunnerOptions resume = quiet();
+  RunnerOptions resume = quiet_runner();
   resume.resume = true;
   const auto r = run_suite(suite, dir, resume);
   EXPECT_EQ(r.completed, 7);

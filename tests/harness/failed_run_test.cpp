@@ -38,7 +38,7 @@ using optbench::testing::comparable_run_file;
 using optbench::testing::read_text;
 using optbench::testing::ScratchDir;
 
-ScratchDir fresh_dir(const std::string& name) {
+ScratchDir failed_run_dir(const std::string& name) {
   return ScratchDir("optbench_failed_run_test_" + name);
 }
 
@@ -107,7 +107,7 @@ RunnerOptions with_bad_optimizers(int threads) {
 
 TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
   const Suite suite = suite_with_bad_optimizers();
-  const auto dir = fresh_dir("suite");
+  const auto dir = failed_run_dir("suite");
   const RunnerSummary s = run_suite(suite, dir, with_bad_optimizers(2));
 
   // Which runs must fail, from the seeds alone.
@@ -186,7 +186,7 @@ TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
       << report;
 
   // The good optimiser's runs are exactly those of a suite without the bad ones.
-  const auto clean = fresh_dir("clean");
+  const auto clean = failed_run_dir("clean");
   RunnerOptions only_good = with_bad_optimizers(1);
   only_good.only = {"sphere-3/good", "rastrigin-2/good"};
   run_suite(suite, clean, only_good);
@@ -200,7 +200,7 @@ TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
 
 TEST(FailedRuns, ExportAndReportSkipFailedRuns) {
   const Suite suite = suite_with_bad_optimizers();
-  const auto dir = fresh_dir("report");
+  const auto dir = failed_run_dir("report");
   const RunnerSummary s = run_suite(suite, dir, with_bad_optimizers(2));
   ASSERT_GT(s.failed, 0);
 
@@ -251,7 +251,7 @@ TEST(FailedRuns, ExportAndReportSkipFailedRuns) {
 
 TEST(FailedRuns, ResumeRerunsFailedRunsAndKeepsCompletedOnes) {
   const Suite suite = suite_with_bad_optimizers();
-  const auto dir = fresh_dir("resume");
+  const auto dir = failed_run_dir("resume");
   const RunnerSummary first = run_suite(suite, dir, with_bad_optimizers(2));
   ASSERT_GT(first.failed, 0);
 
@@ -276,7 +276,7 @@ TEST(FailedRuns, ResumeRerunsFailedRunsAndKeepsCompletedOnes) {
   EXPECT_EQ(exit_status(third), 0);
   EXPECT_TRUE(failure_report(third).empty());
 
-  const auto straight = fresh_dir("straight");
+  const auto straight = failed_run_dir("straight");
   run_suite(suite, straight, fixed);
   std::vector<RunRecord> failed;
   const auto records = read_all_run_records(dir, nullptr, &failed);
@@ -361,7 +361,7 @@ TEST(SuiteTimeLimit, ReachesTheEvaluatorAndIsRecordedInEveryRunFile) {
   // population is set to 10: its default, 10 D, would be 200000 x 20000.)
   json s = limited_suite_json();
   s["max_evaluation_seconds"] = 1e-7;
-  const auto on = fresh_dir("limit_on"), off = fresh_dir("limit_off");
+  const auto on = failed_run_dir("limit_on"), off = failed_run_dir("limit_off");
   RunnerOptions o;
   o.quiet = true;
   o.threads = 1;
@@ -412,7 +412,7 @@ TEST(StaleTemporaries, NamePattern) {
 
 TEST(StaleTemporaries, RunRemovesThoseOfDeadProcessesOnly) {
   const Suite suite = parse_suite(limited_suite_json());
-  const auto dir = fresh_dir("stale");
+  const auto dir = failed_run_dir("stale");
   RunnerOptions o;
   o.quiet = true;
   o.threads = 1;

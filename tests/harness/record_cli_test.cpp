@@ -41,7 +41,7 @@ struct TempDir {
   fs::path path;
 };
 
-std::string read_text(const fs::path& path) { return read_text_file("test output", path); }
+std::string read_output(const fs::path& path) { return read_text_file("test output", path); }
 
 // Runs optbench with `args` (shell words); stdout and stderr to files.
 int optbench(const std::string& args, const fs::path& out, const fs::path& err) {
@@ -59,8 +59,8 @@ TEST(OptimizeOut, WritesARunFileTheRecordReaderReads) {
                          file.string() + "'",
                      dir / "stdout", dir / "stderr"),
             0)
-      << read_text(dir / "stderr");
-  const json printed = json::parse(read_text(dir / "stdout"));
+      << read_output(dir / "stderr");
+  const json printed = json::parse(read_output(dir / "stdout"));
   std::string why;
   const auto record = read_run_record(file, &why);
   ASSERT_TRUE(record) << why;
@@ -90,7 +90,7 @@ TEST(OptimizeOut, ControlProblemsGetTheControllerAndTheTarget) {
                      "--target 0.5 --out '" + file.string() + "'",
                      dir / "stdout", dir / "stderr"),
             0)
-      << read_text(dir / "stderr");
+      << read_output(dir / "stderr");
   const auto record = read_run_record(file);
   ASSERT_TRUE(record);
   ASSERT_TRUE(record->controller.is_object());
@@ -106,10 +106,10 @@ TEST(OptimizeOut, ABadPathFailsBeforeTheWork) {
   EXPECT_EQ(optbench("optimize --budget 1000000000000 --out /nonexistent-optbench-dir/x.json",
                      dir / "stdout", dir / "stderr"),
             2);
-  const std::string err = read_text(dir / "stderr");
+  const std::string err = read_output(dir / "stderr");
   EXPECT_NE(err.find("--out"), std::string::npos) << err;
   EXPECT_NE(err.find("/nonexistent-optbench-dir"), std::string::npos) << err;
-  EXPECT_EQ(read_text(dir / "stdout"), "");
+  EXPECT_EQ(read_output(dir / "stdout"), "");
 }
 
 TEST(RunThreads, OutOfRangeIsAShortUsageError) {
@@ -123,7 +123,7 @@ TEST(RunThreads, OutOfRangeIsAShortUsageError) {
                        dir / "stdout", dir / "stderr"),
               2)
         << value;
-    const std::string err = read_text(dir / "stderr");
+    const std::string err = read_output(dir / "stderr");
     EXPECT_NE(err.find("--threads"), std::string::npos) << err;
     EXPECT_NE(err.find("4096"), std::string::npos) << err;
     EXPECT_FALSE(std::regex_search(err, std::regex("[0-9]{12}"))) << err;

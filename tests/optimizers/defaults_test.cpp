@@ -35,33 +35,35 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-constexpr std::int64_t kBudget = 200000;
+constexpr std::int64_t kDefaultsBudget = 200000;
 
 }  // namespace
 
 // Medians: de 2.4e-60 (paper preset: 129; pagmo2 `de` rand/1/exp: 1.2e-56).
 TEST(Defaults, DeSolvesSphere30WithTwentyVectors) {
-  for (double f : finals("de", {}, "sphere", 30, kBudget, 5)) EXPECT_LT(f, 1e-40);
-  EXPECT_GT(median(finals("de", {{"preset", "paper"}, {"population", 20}}, "sphere", 30, kBudget, 3)),
-            1.0);
+  for (double f : finals("de", {}, "sphere", 30, kDefaultsBudget, 5)) EXPECT_LT(f, 1e-40);
+  EXPECT_GT(
+    median(finals("de", {{"preset", "paper"}, {"population", 20}}, "sphere", 30, kDefaultsBudget, 3)),
+    1.0);
 }
 
 // Medians: ga 3.4e-7 (paper preset: 16; pagmo2 `sga` with the paper's settings: 0.61).
 TEST(Defaults, GaGetsCloseOnSphere30) {
-  for (double f : finals("ga", {}, "sphere", 30, kBudget, 5)) EXPECT_LT(f, 1e-4);
-  EXPECT_GT(median(finals("ga", {{"preset", "paper"}}, "sphere", 30, kBudget, 3)), 1.0);
+  for (double f : finals("ga", {}, "sphere", 30, kDefaultsBudget, 5)) EXPECT_LT(f, 1e-4);
+  EXPECT_GT(median(finals("ga", {{"preset", "paper"}}, "sphere", 30, kDefaultsBudget, 3)), 1.0);
 }
 
 // Median: pso 3.3e-97 (gbest 1.4e-105, pagmo2 `pso` defaults 2.2e-102).
 TEST(Defaults, PsoSolvesSphere30) {
-  for (double f : finals("pso", {}, "sphere", 30, kBudget, 5)) EXPECT_LT(f, 1e-50);
+  for (double f : finals("pso", {}, "sphere", 30, kDefaultsBudget, 5)) EXPECT_LT(f, 1e-50);
 }
 
 // Seeds 1-7, medians: ring (default) 48.8, gbest (paper preset) 64.7,
 // pagmo2 `pso` defaults 53.7.
 TEST(Defaults, PsoRingBeatsGbestOnRastrigin30) {
-  const double ring = median(finals("pso", {}, "rastrigin", 30, kBudget, 7));
-  const double gbest = median(finals("pso", {{"preset", "paper"}}, "rastrigin", 30, kBudget, 7));
+  const double ring = median(finals("pso", {}, "rastrigin", 30, kDefaultsBudget, 7));
+  const double gbest =
+    median(finals("pso", {{"preset", "paper"}}, "rastrigin", 30, kDefaultsBudget, 7));
   EXPECT_LT(ring, 55.0);
   EXPECT_LT(ring, gbest);
 }

@@ -6,6 +6,3 @@ optbench_test(reliability_tests LINK optbench_harness optbench_control optbench_
 add_dependencies(reliability_tests optbench)
 target_compile_definitions(reliability_tests PRIVATE
   OPTBENCH_EXECUTABLE="$<TARGET_FILE:optbench>")
-# numerical_robustness_test.cpp and fault_injection_test.cpp each define an
-# `Outcome` in an anonymous namespace: the former is compiled on its own.
-set_source_files_properties(numerical_robustness_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

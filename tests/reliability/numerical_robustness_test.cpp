@@ -50,33 +50,33 @@ InnerPlant inner_plant(const heli::Model& model) {
   return plant;
 }
 
-enum class Outcome { solved, numerical_error, config_error, bad };
+enum class SolveOutcome { solved, numerical_error, config_error, bad };
 
 // Tallies outcomes; a `bad` one (other exception, non-finite or
 // non-stabilising answer) fails the test with its description.
 struct Tally {
-  std::map<Outcome, int> counts;
+  std::map<SolveOutcome, int> counts;
   void run(const std::string& what, const std::function<bool()>& call) {
-    Outcome outcome = Outcome::bad;
+    SolveOutcome outcome = SolveOutcome::bad;
     std::string detail;
     try {
-      outcome = call() ? Outcome::solved : Outcome::bad;
-      if (outcome == Outcome::bad) detail = "returned a non-finite or non-stabilising result";
+      outcome = call() ? SolveOutcome::solved : SolveOutcome::bad;
+      if (outcome == SolveOutcome::bad) detail = "returned a non-finite or non-stabilising result";
     } catch (const NumericalError&) {
-      outcome = Outcome::numerical_error;
+      outcome = SolveOutcome::numerical_error;
     } catch (const ConfigError&) {
-      outcome = Outcome::config_error;
+      outcome = SolveOutcome::config_error;
     } catch (const std::exception& e) {
       detail = std::string("untyped exception: ") + e.what();
     }
     ++counts[outcome];
-    if (outcome == Outcome::bad) ADD_FAILURE() << what << ": " << detail;
+    if (outcome == SolveOutcome::bad) ADD_FAILURE() << what << ": " << detail;
   }
   void print(const std::string& name) const {
-    auto get = [&](Outcome o) { return counts.count(o) ? counts.at(o) : 0; };
-    std::cout << "[robustness] " << name << ": solved " << get(Outcome::solved)
-              << ", NumericalError " << get(Outcome::numerical_error) << ", ConfigError "
-              << get(Outcome::config_error) << ", bad " << get(Outcome::bad) << "\n";
+    auto get = [&](SolveOutcome o) { return counts.count(o) ? counts.at(o) : 0; };
+    std::cout << "[robustness] " << name << ": solved " << get(SolveOutcome::solved)
+              << ", NumericalError " << get(SolveOutcome::numerical_error) << ", ConfigError "
+              << get(SolveOutcome::config_error) << ", bad " << get(SolveOutcome::bad) << "\n";
   }
   [[nodiscard]] int total() const {
     int n = 0;
@@ -142,7 +142,7 @@ TEST(RiccatiRobustness, InnerAndOuterLqiOverTheBoxAndFarBeyond) {
   beyond.print("inner+outer LQI, z in [-20,20]");
   extreme.print("LQI, z corners up to +-400");
   // Inside the box the design exists (DEFINITION.md section 5 property).
-  EXPECT_EQ(inside.counts[Outcome::solved], inside.total());
+  EXPECT_EQ(inside.counts[SolveOutcome::solved], inside.total());
 }
 
 TEST(RiccatiRobustness, NonFiniteAndIndefiniteWeightsAreTypedErrors) {
@@ -179,7 +179,7 @@ TEST(RiccatiRobustness, NonFiniteAndIndefiniteWeightsAreTypedErrors) {
     return true;
   });
   tally.print("non-finite / indefinite / shape-mismatched weights");
-  EXPECT_EQ(tally.counts[Outcome::bad], 0);
+  EXPECT_EQ(tally.counts[SolveOutcome::bad], 0);
 }
 
 // Models far from the R-50: every parameter scaled by a log-uniform factor in
@@ -202,7 +202,7 @@ TEST(RiccatiRobustness, IllConditionedModels) {
     tally.run("scaled model", [&] { return inner_lqi_ok(inner_plant(model), z); });
   }
   tally.print("ill-conditioned models (inner LQI)");
-  EXPECT_EQ(tally.counts[Outcome::bad], 0);
+  EXPECT_EQ(tally.counts[SolveOutcome::bad], 0);
 }
 
 // A model file whose flapping has no cyclic control (A_lat = A_lon = B_lat =
@@ -239,7 +239,7 @@ TEST(RiccatiRobustness, KalmanGainOverRhoDecades) {
     });
   }
   tally.print("Kalman gain, rho = 1e-30..1e30");
-  EXPECT_EQ(tally.counts[Outcome::bad], 0);
+  EXPECT_EQ(tally.counts[SolveOutcome::bad], 0);
 }
 
 // Discretisation of a stiff / huge closed loop: expm must stay finite or
@@ -254,7 +254,7 @@ TEST(RiccatiRobustness, ZeroOrderHoldOfStiffSystems) {
     });
   }
   tally.print("zero-order hold of stiff systems");
-  EXPECT_EQ(tally.counts[Outcome::bad], 0);
+  EXPECT_EQ(tally.counts[SolveOutcome::bad], 0);
 }
 
 // c2d_zoh must not turn a NaN input into NaN matrices (expm would propagate

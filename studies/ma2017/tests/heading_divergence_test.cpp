@@ -27,7 +27,7 @@ constexpr double deg = M_PI / 180.0;
 const std::array<double, 8> tuned_z = {4, 3.999977188455853, -2, -1.7496673894405226,
                                        -0.00044411926049203363, 0.50218649157379514,
                                        2.366702909088394, -2};
-const std::array<double, 8> baseline_z = {3, 3, 3, 0, 0, 0, 0, 0};
+const std::array<double, 8> heading_baseline_z = {3, 3, 3, 0, 0, 0, 0, 0};
 constexpr double rho = 1e6;  // the study's Kalman weighting
 
 struct FlightSummary {
@@ -126,7 +126,7 @@ TEST(HeadingDivergence, DesignsThatHoldTheHeadingStayBounded) {
   // The hand-tuned baseline and the noise-weighted design (z3 = 0.89) keep
   // |psi - psi_r| below 32 deg with noise, and then the exact and the
   // linearised rotation give the same bounded flight.
-  for (const auto& z : {baseline_z, robust_z}) {
+  for (const auto& z : {heading_baseline_z, robust_z}) {
     const FlightSummary exact = fly_summary(z, false, 1, true);
     const FlightSummary linear = fly_summary(z, true, 1, true);
     std::printf("z3 = %.2f, noise: exact max error %.3g m (|psi-psi_r| %.3g deg), R(psi_r) %.3g m\n",
