@@ -38,6 +38,8 @@
 # file and line) instead of -g: full debug information of the Eigen-heavy
 # translation units made the build 2.7x slower (control.cpp with GCC: 284 s
 # with -g, 106 s with -g1). OPTBENCH_ASAN_CXX=g++ forces GCC.
+# Precompiled headers (cmake/pch.cmake) and unity batches as in the Release
+# build: with clang the header saves 5-26 % of a unit (results/build.md).
 # Warnings are not errors here: the Release build of scripts/test.sh checks
 # them, and compilers warn spuriously under -fsanitize.
 set -euo pipefail
