@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -593,6 +594,84 @@ Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
   }
   return a * b;
 }
+
+// Largest real part of the eigenvalues of a, from a power of its transition
+// matrix instead of all eigenvalues. For E = exp(a h) (any h > 0) every
+// eigenvalue mu = exp(lambda h) has |mu| = exp(h Re lambda), so the
+// eigenvalues of E of largest modulus are exactly those of a with the largest
+// real part, and the columns of E^m approach their invariant subspace as m
+// grows (subspace iteration; Golub & Van Loan 2013, section 7.3.2), the
+// others' share falling like exp(-h m gap) with gap the distance in real
+// part to the next eigenvalue. `power` is E^m for some m >= 1; it is
+// squared (m -> 2m), each square rescaled by a power of two (exact), at most
+// max_squarings times. After each square, Rayleigh-Ritz on a itself: q1 the
+// largest column, q2 the largest column of the part orthogonal to q1, and
+// T = Q' a Q. The Ritz values are accepted when the residual
+// ||a Q - Q T||_F (or ||a q1 - t q1|| for one real eigenvalue) is at most
+// 1e-14 ||a||_F on two successive squares, and the second is returned. They
+// are then exact eigenvalues of a matrix that close to a (a Q - Q T = R
+// gives (a - R Q') Q = Q T), the same backward error as the QR algorithm's up
+// to a small factor, and they include the rightmost ones, since the subspace
+// is the limit of the subspace iteration. nullopt when that does not happen within max_squarings (two
+// rightmost groups with the same real part, a gap too small for the horizon,
+// a non-finite power): callers then use max_real_eigenvalue. GCC 12's false
+// positive of least_squares_colpiv (Eigen's 8-wide reductions) is silenced
+// here too, for this function only.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+template <int N>
+std::optional<double> rightmost_real_part(const Eigen::Matrix<double, N, N>& a,
+                                          Eigen::Matrix<double, N, N> power, int max_squarings) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  constexpr double tolerance = 1e-14;
+  const double threshold = tolerance * a.norm();
+  if (!(threshold > 0.0) || !std::isfinite(threshold)) return std::nullopt;
+  bool converged_before = false;
+  for (int k = 0; k <= max_squarings; ++k) {
+    if (k > 0) power = square_product<N>(power, power);
+    const double size = norm1(power);
+    if (!(size > 0.0) || !std::isfinite(size)) return std::nullopt;
+    power *= std::ldexp(1.0, -std::ilogb(size));
+    Eigen::Index first = 0;
+    power.colwise().squaredNorm().maxCoeff(&first);
+    const Vec q1 = power.col(first).normalized();
+    const Vec a_q1 = a * q1;
+    const double t11 = q1.dot(a_q1);
+    double candidate;
+    if ((a_q1 - t11 * q1).norm() <= threshold) {
+      candidate = t11;  // one real eigenvalue
+    } else {
+      const Eigen::Matrix<double, N, N> rest = power - q1 * (q1.transpose() * power);
+      Eigen::Index second = 0;
+      rest.colwise().squaredNorm().maxCoeff(&second);
+      Vec q2 = rest.col(second);
+      q2 -= q1.dot(q2) * q1;  // reorthogonalised once
+      const double q2_norm = q2.norm();
+      if (!(q2_norm > 0.0)) {
+        converged_before = false;
+        continue;
+      }
+      q2 /= q2_norm;
+      const Vec a_q2 = a * q2;
+      const double t12 = q1.dot(a_q2), t21 = q2.dot(a_q1), t22 = q2.dot(a_q2);
+      const double residual = std::sqrt((a_q1 - t11 * q1 - t21 * q2).squaredNorm() +
+                                        (a_q2 - t12 * q1 - t22 * q2).squaredNorm());
+      if (!(residual <= threshold)) {
+        converged_before = false;
+        continue;
+      }
+      candidate = max_real_eigenvalue_2x2(t11, t12, t21, t22);
+    }
+    if (converged_before) return candidate;
+    converged_before = true;
+  }
+  return std::nullopt;
+}
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
 
 // Matrix exponential by scaling and squaring with diagonal Pade approximants
 // of degree 3, 5, 7, 9 or 13 chosen from the 1-norm (Higham 2005, "The

@@ -369,31 +369,20 @@ Fitness FitnessEvaluator::evaluate(const Weights& weights, FitnessDetail detail)
     design_core(prepared_->plant, weights, core, nullptr);
     if (core.status != DesignStatus::ok) return penalised(Fitness::Outcome::design_failed, 0.0);
 
-    // DEFINITION.md section 5, check 2. Most stable loops are proved stable by powers of the
-    // transition matrix inside step_costs, far cheaper than the 20x20
-    // eigenvalues; those are computed when the proof fails (slow modes,
-    // large transients, instability) or when the caller wants them.
-    // True (and max_real recorded) for a stable loop; else out is the penalty.
-    const auto keep_if_stable = [&](double max_real, Fitness& out) {
-      if (!std::isfinite(max_real) || max_real >= -stability_margin) {
-        out = penalised(Fitness::Outcome::unstable, max_real);
-        return false;
-      }
-      out.max_real_eig = max_real;
-      out.max_real_eig_computed = true;
-      return true;
-    };
+    // DEFINITION.md section 5, check 2, inside step_costs: most stable loops
+    // are proved stable by powers of the transition matrix; the others, and
+    // every loop when the caller wants max_real_eig, get the largest real
+    // part of their eigenvalues from the dominant eigenvalues of those
+    // powers (the Francis QR of all 20 when that does not converge). Both
+    // details run the same computation, so they give the same F.
+    const StepCosts costs =
+        step_costs(core.a_closed, core.c_input, sample_time, samples, stability_margin,
+                   detail == FitnessDetail::with_eigenvalues);
+    if (!costs.computed) return penalised(Fitness::Outcome::unstable, *costs.max_real);
     Fitness out;
-    StepCosts costs;
-    if (detail == FitnessDetail::with_eigenvalues) {
-      if (!keep_if_stable(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
-      costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
-    } else {
-      costs = step_costs(core.a_closed, core.c_input, sample_time, samples, stability_margin);
-      if (!costs.computed) {
-        if (!keep_if_stable(cd::max_real_eigenvalue<20>(core.a_closed), out)) return out;
-        costs = step_costs(core.a_closed, core.c_input, sample_time, samples);
-      }
+    if (costs.max_real) {
+      out.max_real_eig = *costs.max_real;
+      out.max_real_eig_computed = true;
     }
     out.itae = costs.itae;
     out.effort = costs.effort;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -223,23 +224,38 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
 // random designs to die out (at 64b, 70 % of them fell back to the
 // eigenvalues); a factor 1/2 keeps rounding in the powers far from
 // deciding. A loop with slow modes or a large transient is not certified,
-// and the caller then decides from the eigenvalues. A power whose norm has
-// grown past 1e4 stops the attempt early: such a loop is almost always
-// unstable, and the eigenvalues decide either way.
-bool certify_stable(const M20& phi_block, double margin, double dt) {
-  M20 check = phi_block;
+// and the caller then decides from the rightmost eigenvalues. A power whose
+// norm has grown past 1e4 stops the attempt early: such a loop is almost
+// always unstable, and the eigenvalues decide either way. last_power is
+// the last power tried, where the search for the rightmost eigenvalues
+// goes on.
+bool certify_stable(const M20& phi_block, double margin, double dt, M20& last_power) {
+  last_power = phi_block;
   for (int k = 0, m = b; k <= 9; ++k, m *= 2) {
     if (k > 0) {
       M20 square;
-      multiply(square, check, check);
-      check = square;
+      multiply(square, last_power, last_power);
+      last_power = square;
     }
     const double bound = 0.5 * std::exp(-margin * dt * m);
-    const double norm = control::detail::norm1(check);
+    const double norm = control::detail::norm1(last_power);
     if (norm < bound) return true;
     if (!(norm <= 1e4)) return false;  // growing, or not finite
   }
   return false;
+}
+
+// Largest real part of the loop's eigenvalues: from the dominant eigenvalues
+// of a power of Phi (control::detail::rightmost_real_part, which continues
+// squaring it), else -- no convergence within 16 more squares, a horizon of
+// at least 65536 b dt -- from the Francis QR of all eigenvalues.
+double loop_max_real(const M20& a_closed, const M20& phi_power) {
+  constexpr int more_squarings = 16;
+  if (!control::detail::all_finite(a_closed)) return std::numeric_limits<double>::infinity();
+  if (const auto rightmost =
+          control::detail::rightmost_real_part<20>(a_closed, phi_power, more_squarings))
+    return *rightmost;
+  return control::detail::max_real_eigenvalue<20>(a_closed);
 }
 
 // Steady states of the three unit steps (A x_ss = -B r, B r = -e_{17+i}),
@@ -336,16 +352,21 @@ double itae_weighted_error(const PositionRows& positions, const Eigen::Matrix3d&
 }  // namespace
 
 StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int samples,
-                     std::optional<double> certify_margin) {
+                     std::optional<double> stability_margin, bool report_max_real) {
   const int blocks = samples / b;
   if (samples % b != 0 || blocks > max_blocks || blocks < 1)
     throw std::invalid_argument("step_costs: samples must be a multiple of step_block, at most 2000");
   TransitionPowers powers;
   transition_powers(a_closed, dt, powers);
-  if (certify_margin && !certify_stable(powers.block, *certify_margin, dt)) {
-    StepCosts out;
-    out.computed = false;
-    return out;
+  StepCosts out;
+  if (stability_margin) {
+    M20 last_power;
+    out.certified = certify_stable(powers.block, *stability_margin, dt, last_power);
+    if (!out.certified || report_max_real) out.max_real = loop_max_real(a_closed, last_power);
+    if (!out.certified && !(*out.max_real < -*stability_margin)) {
+      out.computed = false;
+      return out;
+    }
   }
   SteadyStates steady;
   steady_states(a_closed, c_input, steady);
@@ -354,7 +375,6 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
   stack_output_rows(powers, c_input, positions, inputs);
   BlockStarts starts;
   block_starts(powers.block, steady.x_ss, blocks, starts);
-  StepCosts out;
   out.effort = effort_sum(inputs, steady.input, starts, blocks) * dt;
   out.itae = itae_weighted_error(positions, steady.offset, starts, blocks) * dt * dt;
   return out;

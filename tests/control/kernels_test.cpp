@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -97,6 +98,98 @@ TEST(MaxRealEigenvalue, NonFiniteInputReadsAsUnstable) {
   EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
   a(2, 3) = -std::numeric_limits<double>::infinity();
   EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
+}
+
+// E^m for E = exp(a / 100) and m = 2^5 (any power of the transition
+// matrix will do for rightmost_real_part).
+Eigen::Matrix<double, 20, 20> transition_power(const Eigen::Matrix<double, 20, 20>& a) {
+  Eigen::Matrix<double, 20, 20> power = cd::expm<20>(a * 0.01);
+  for (int i = 0; i < 5; ++i) power = (power * power).eval();
+  return power;
+}
+
+// a = t d t^-1 with d block diagonal (2x2 rotation-scalings s +- i w, and
+// reals) and t = U diag(1..2), U orthogonal: a well-conditioned similarity,
+// so the eigenvalues are known to rounding.
+Eigen::Matrix<double, 20, 20> hidden_spectrum(optbench::Rng& rng,
+                                              const std::vector<std::pair<double, double>>& pairs,
+                                              const std::vector<double>& reals) {
+  Eigen::Matrix<double, 20, 20> d = Eigen::Matrix<double, 20, 20>::Zero();
+  int k = 0;
+  for (const auto& [s, w] : pairs) {
+    d(k, k) = d(k + 1, k + 1) = s;
+    d(k, k + 1) = w;
+    d(k + 1, k) = -w;
+    k += 2;
+  }
+  for (const double r : reals) d(k, k) = r, ++k;
+  EXPECT_EQ(k, 20);
+  const Eigen::Matrix<double, 20, 20> u =
+      Eigen::HouseholderQR<Dyn>(random_matrix(rng, 20, 1.0)).householderQ();
+  Eigen::Matrix<double, 20, 1> scales;
+  for (int i = 0; i < 20; ++i) scales(i) = 1.0 + i / 19.0;
+  const Eigen::Matrix<double, 20, 20> t = u * scales.asDiagonal();
+  return t * d * t.inverse();
+}
+
+TEST(RightmostRealPart, KnownSpectra) {
+  optbench::Rng rng(17);
+  const std::vector<double> left{-3.0, -4.0, -5.0, -6.0, -7.0, -8.0};
+  // Rightmost: a complex pair (unstable, stable), then a real eigenvalue.
+  const std::vector<std::pair<double, double>> rest{{-1.0, 3.0}, {-2.0, 5.0}, {-2.5, 0.5},
+                                                    {-3.5, 9.0}, {-4.5, 1.0}, {-6.5, 2.0}};
+  for (const double rightmost : {0.7, -0.3, -0.9}) {
+    auto pairs = rest;
+    pairs.push_back({rightmost, 4.0});
+    const auto a = hidden_spectrum(rng, pairs, left);
+    const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+    ASSERT_TRUE(value.has_value()) << rightmost;
+    EXPECT_NEAR(*value, rightmost, 1e-11) << rightmost;
+  }
+  auto reals = left;
+  reals.back() = 0.25;  // a real rightmost eigenvalue
+  auto pairs = rest;
+  pairs.push_back({-0.5, 4.0});
+  const auto a = hidden_spectrum(rng, pairs, reals);
+  const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+  ASSERT_TRUE(value.has_value());
+  EXPECT_NEAR(*value, 0.25, 1e-11);
+}
+
+TEST(RightmostRealPart, AgreesWithTheQrAlgorithmOrDeclines) {
+  // Random 20x20 matrices shifted so the rightmost real part is near zero
+  // (as in the fitness): when the method answers, it agrees with the
+  // Francis QR to rounding; it answers for most of them.
+  optbench::Rng rng(19);
+  int answered = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::Matrix<double, 20, 20> a = random_matrix(rng, 20, 1.0);
+    const double qr = cd::max_real_eigenvalue<20>(a);
+    a -= (qr + rng.uniform(-0.5, 0.5)) * Eigen::Matrix<double, 20, 20>::Identity();
+    const double expected = cd::max_real_eigenvalue<20>(a);
+    const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+    if (!value) continue;
+    ++answered;
+    EXPECT_NEAR(*value, expected, 1e-12 * a.norm()) << trial;
+  }
+  EXPECT_GT(answered, 300);
+}
+
+TEST(RightmostRealPart, DeclinesTiesAndNonFiniteInput) {
+  optbench::Rng rng(23);
+  // Two complex pairs with the same real part: no two-dimensional subspace
+  // holds both, so the method must decline (or be right).
+  const auto a = hidden_spectrum(
+      rng, {{-0.2, 3.0}, {-0.2, 7.0}, {-1.0, 1.0}, {-2.0, 2.0}, {-3.0, 3.0}, {-4.0, 4.0}},
+      {-5.0, -6.0, -7.0, -8.0, -9.0, -10.0, -11.0, -12.0});
+  const auto tie = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+  if (tie) {
+    EXPECT_NEAR(*tie, -0.2, 1e-11);
+  }
+  Eigen::Matrix<double, 20, 20> bad = a;
+  bad(3, 4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(cd::rightmost_real_part<20>(bad, transition_power(a), 16).has_value());
+  EXPECT_FALSE(cd::rightmost_real_part<20>(a, transition_power(bad), 16).has_value());
 }
 
 TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {

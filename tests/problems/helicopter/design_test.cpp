@@ -204,10 +204,13 @@ TEST(Fitness, AlwaysFiniteOverTheBoxIncludingCorners) {
 
 TEST(Fitness, StabilityProofGivesTheSameFitnessAsTheEigenvalues) {
   // The hot path proves stability from powers of the transition matrix and
-  // computes eigenvalues only when that fails; F, the outcome and the
-  // penalty must be exactly those of the eigenvalue check (DEFINITION.md section 5, check 2).
+  // computes the rightmost eigenvalues (from those powers) only when that
+  // fails; with_eigenvalues computes them for every loop. F, the outcome and
+  // the penalty must be those of the eigenvalue check (DEFINITION.md section
+  // 5, check 2): both details must agree exactly, and with all 20
+  // eigenvalues of design_controller (Eigen's EigenSolver) to rounding.
   const FitnessEvaluator evaluator(mettler_r50());
-  int proved = 0, stable = 0;
+  int proved = 0, stable = 0, unstable = 0;
   for (const auto& z : box_sample(300, 29)) {
     const Weights w = Weights::from_exponents(z);
     const Fitness fast = evaluator.evaluate(w, FitnessDetail::fitness_only);
@@ -216,31 +219,55 @@ TEST(Fitness, StabilityProofGivesTheSameFitnessAsTheEigenvalues) {
     EXPECT_EQ(fast.f, full.f) << z.transpose();
     // The inner loop's Hurwitz proof on the hot path decides as the
     // eigenvalues of design_controller do.
-    const bool designed = design_controller(mettler_r50(), w).status == DesignStatus::ok;
+    const Design d = design_controller(mettler_r50(), w);
+    const bool designed = d.status == DesignStatus::ok;
     EXPECT_EQ(designed, fast.outcome != Fitness::Outcome::design_failed) << z.transpose();
+    if (!designed) continue;
+    EXPECT_EQ(full.outcome == Fitness::Outcome::unstable, d.max_real_eig >= -stability_margin)
+        << z.transpose();
+    EXPECT_TRUE(full.max_real_eig_computed);
+    EXPECT_NEAR(full.max_real_eig, d.max_real_eig, 2e-11 * std::max(1.0, std::abs(d.max_real_eig)))
+        << z.transpose();
     if (full.outcome == Fitness::Outcome::ok) {
       ++stable;
-      EXPECT_TRUE(full.max_real_eig_computed);
       if (!fast.max_real_eig_computed) ++proved;
     }
     if (full.outcome == Fitness::Outcome::unstable) {
+      ++unstable;
       EXPECT_EQ(fast.max_real_eig, full.max_real_eig);
+      const double by_eigen_solver = instability_penalty * (1.0 + std::max(0.0, d.max_real_eig));
+      EXPECT_NEAR(fast.f, by_eigen_solver, 2e-11 * by_eigen_solver) << z.transpose();
     }
   }
   EXPECT_GT(stable, 0);
   EXPECT_GT(proved, 0);
+  EXPECT_GT(unstable, 0);
 }
 
 TEST(StepCosts, CertificateRefusesUnstableAndSlowLoops) {
   // Diagonal loops: the certificate must never accept an eigenvalue with
-  // real part >= -1e-6, and accepts a well-damped loop.
+  // real part >= -1e-6, and accepts a well-damped loop. A loop it does not
+  // certify is decided by its largest real part, exact for a diagonal loop.
   Eigen::Matrix<double, 20, 20> a = Eigen::Matrix<double, 20, 20>::Zero();
   const Eigen::Matrix<double, 4, 20> c = Eigen::Matrix<double, 4, 20>::Constant(0.1);
   for (int i = 0; i < 20; ++i) a(i, i) = -1.0 - 0.1 * i;
-  EXPECT_TRUE(step_costs(a, c, 0.01, 2000, stability_margin).computed);
+  const StepCosts damped = step_costs(a, c, 0.01, 2000, stability_margin);
+  EXPECT_TRUE(damped.computed);
+  EXPECT_TRUE(damped.certified);
+  EXPECT_FALSE(damped.max_real.has_value());
+  const StepCosts reported = step_costs(a, c, 0.01, 2000, stability_margin, true);
+  ASSERT_TRUE(reported.max_real.has_value());
+  EXPECT_NEAR(*reported.max_real, -1.0, 1e-14);
+  EXPECT_EQ(reported.effort, damped.effort);
+  EXPECT_EQ(reported.itae, damped.itae);
   for (const double slowest : {-1e-3, -1e-6, 0.0, 1e-6, 0.5}) {
     a(3, 3) = slowest;
-    EXPECT_FALSE(step_costs(a, c, 0.01, 2000, stability_margin).computed) << slowest;
+    const StepCosts costs = step_costs(a, c, 0.01, 2000, stability_margin);
+    EXPECT_FALSE(costs.certified) << slowest;
+    ASSERT_TRUE(costs.max_real.has_value()) << slowest;
+    EXPECT_NEAR(*costs.max_real, slowest, 1e-15) << slowest;
+    // Stable but too slow for the certificate: the costs are computed all the same.
+    EXPECT_EQ(costs.computed, slowest < -stability_margin) << slowest;
   }
   // Without a margin the caller vouches for stability: costs are computed.
   a(3, 3) = -1e-3;
