@@ -36,6 +36,7 @@ constexpr int integrator_row = 17;
 constexpr int max_blocks = 2000 / b;
 
 static_assert(b >= 1 && b < 256, "TransitionPowers holds Phi^(2^0..2^7)");
+static_assert(max_blocks <= (1 << 10), "BlockPowers holds Phi^(b 2^0..b 2^9)");
 
 // sum over blocks s, experiments e and stacked rows r of
 //   (b s + j_r) |offset_{e,r} - (M S)_{r, 3s+e}|,
@@ -215,6 +216,12 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
     }
 }
 
+// Phi^(b 2^k), k < count.
+struct BlockPowers {
+  M20 power[10];
+  int count = 0;
+};
+
 // Stability certificate: rho(Phi) <= ||Phi^m||^(1/m) in any norm, so
 // ||Phi^m||_1 < exp(-margin dt m) proves rho(Phi) < exp(-margin dt), i.e.
 // every eigenvalue of A has real part below -margin (Phi = exp(A dt)).
@@ -226,19 +233,19 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
 // deciding. A loop with slow modes or a large transient is not certified,
 // and the caller then decides from the rightmost eigenvalues. A power whose
 // norm has grown past 1e4 stops the attempt early: such a loop is almost
-// always unstable, and the eigenvalues decide either way. last_power is
-// the last power tried, where the search for the rightmost eigenvalues
-// goes on.
-bool certify_stable(const M20& phi_block, double margin, double dt, M20& last_power) {
-  last_power = phi_block;
+// always unstable, and the eigenvalues decide either way. squares keeps
+// the powers tried, Phi^(b 2^k) for k < count: the block starts use them,
+// and the search for the rightmost eigenvalues goes on from the last.
+bool certify_stable(const M20& phi_block, double margin, double dt, BlockPowers& squares) {
+  squares.power[0] = phi_block;
+  squares.count = 1;
   for (int k = 0, m = b; k <= 9; ++k, m *= 2) {
     if (k > 0) {
-      M20 square;
-      multiply(square, last_power, last_power);
-      last_power = square;
+      multiply(squares.power[k], squares.power[k - 1], squares.power[k - 1]);
+      squares.count = k + 1;
     }
     const double bound = 0.5 * std::exp(-margin * dt * m);
-    const double norm = control::detail::norm1(last_power);
+    const double norm = control::detail::norm1(squares.power[k]);
     if (norm < bound) return true;
     if (!(norm <= 1e4)) return false;  // growing, or not finite
   }
@@ -294,13 +301,27 @@ void stack_output_rows(const TransitionPowers& powers, const M4x20& c_input,
 }
 
 // Block start states S_s = Phi^{b s} e0, e0 = -x_ss, one column per (block,
-// experiment).
+// experiment), by doubling: [S_m .. S_{2m-1}] = Phi^{b m} [S_0 .. S_{m-1}]
+// for m = 1, 2, 4, ...: a few wide products with the squares Phi^(b 2^k)
+// (the certificate's, completed here where it stopped early) instead of a
+// chain of blocks - 1 dependent 20 x 20 by 20 x 3 products.
 using BlockStarts = Eigen::Matrix<double, n, 3 * max_blocks>;
 
-void block_starts(const M20& phi_block, const M20x3& x_ss, int blocks, BlockStarts& starts) {
+void block_starts(BlockPowers& squares, const M20& phi_block, const M20x3& x_ss, int blocks,
+                  BlockStarts& starts) {
+  if (squares.count == 0) {
+    squares.power[0] = phi_block;
+    squares.count = 1;
+  }
   starts.leftCols<3>() = -x_ss;
-  for (int s = 1; s < blocks; ++s)
-    multiply(starts.middleCols<3>(3 * s), phi_block, starts.middleCols<3>(3 * (s - 1)));
+  for (int filled = 1, k = 0; filled < blocks; filled *= 2, ++k) {
+    if (k == squares.count) {
+      multiply(squares.power[k], squares.power[k - 1], squares.power[k - 1]);
+      squares.count = k + 1;
+    }
+    const int m = std::min(filled, blocks - filled);
+    multiply(starts.middleCols(3 * filled, 3 * m), squares.power[k], starts.leftCols(3 * m));
+  }
 }
 
 // Effort: per block, sum_j |d + C_d Phi^j s|^2 = b |d|^2 + 2 (sum_j C_d Phi^j)' d . s
@@ -359,10 +380,11 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
   TransitionPowers powers;
   transition_powers(a_closed, dt, powers);
   StepCosts out;
+  BlockPowers squares;
   if (stability_margin) {
-    M20 last_power;
-    out.certified = certify_stable(powers.block, *stability_margin, dt, last_power);
-    if (!out.certified || report_max_real) out.max_real = loop_max_real(a_closed, last_power);
+    out.certified = certify_stable(powers.block, *stability_margin, dt, squares);
+    if (!out.certified || report_max_real)
+      out.max_real = loop_max_real(a_closed, squares.power[squares.count - 1]);
     if (!out.certified && !(*out.max_real < -*stability_margin)) {
       out.computed = false;
       return out;
@@ -374,7 +396,7 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
   InputRows inputs;
   stack_output_rows(powers, c_input, positions, inputs);
   BlockStarts starts;
-  block_starts(powers.block, steady.x_ss, blocks, starts);
+  block_starts(squares, powers.block, steady.x_ss, blocks, starts);
   out.effort = effort_sum(inputs, steady.input, starts, blocks) * dt;
   out.itae = itae_weighted_error(positions, steady.offset, starts, blocks) * dt * dt;
   return out;
