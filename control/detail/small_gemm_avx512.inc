@@ -18,19 +18,26 @@ OPTBENCH_KERNEL_TARGET inline void panel_avx512(const double* a, long lda, const
                                                 long ldb, int depth, double* c, long ldc,
                                                 __mmask8 tail) {
   __m512d acc[G][V];
+#pragma GCC unroll 4
   for (int g = 0; g < G; ++g)
+#pragma GCC unroll 3
     for (int v = 0; v < V; ++v) acc[g][v] = _mm512_setzero_pd();
   for (int p = 0; p < depth; ++p) {
     const double* column = a + p * lda;
     __m512d av[V];
+#pragma GCC unroll 3
     for (int v = 0; v < V - 1; ++v) av[v] = _mm512_loadu_pd(column + 8 * v);
     av[V - 1] = _mm512_maskz_loadu_pd(tail, column + 8 * (V - 1));
+#pragma GCC unroll 4
     for (int g = 0; g < G; ++g) {
       const __m512d x = _mm512_set1_pd(b[g * ldb + p]);
+#pragma GCC unroll 3
       for (int v = 0; v < V; ++v) acc[g][v] = _mm512_fmadd_pd(av[v], x, acc[g][v]);
     }
   }
+#pragma GCC unroll 4
   for (int g = 0; g < G; ++g) {
+#pragma GCC unroll 3
     for (int v = 0; v < V - 1; ++v) _mm512_storeu_pd(c + g * ldc + 8 * v, acc[g][v]);
     _mm512_mask_storeu_pd(c + g * ldc + 8 * (V - 1), tail, acc[g][V - 1]);
   }
