@@ -50,14 +50,20 @@ bool all_finite(const Eigen::PlainObjectBase<Derived>& a) {
 
 // Relative residual of A'P + PA - PGP + Q (Frobenius norms), scaled by the
 // sum of the norms of its terms (problems/helicopter/DEFINITION.md section 5).
+// The products go through square_product (below): Eigen's blocked GEMM,
+// which fixed 11 x 11 products otherwise take, packs both operands per call.
+template <int N>
+Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
+                                           const Eigen::Matrix<double, N, N>& b);
+
 template <int N>
 double care_relative_residual(const Eigen::Matrix<double, N, N>& a,
                               const Eigen::Matrix<double, N, N>& g,
                               const Eigen::Matrix<double, N, N>& q,
                               const Eigen::Matrix<double, N, N>& p) {
   using Mat = Eigen::Matrix<double, N, N>;
-  const Mat at_p = a.transpose() * p;
-  const Mat pgp = p * g * p;
+  const Mat at_p = square_product<N>(a.transpose(), p);
+  const Mat pgp = square_product<N>(square_product<N>(p, g), p);
   const Mat residual = at_p + at_p.transpose() - pgp + q;
   const double scale = 2.0 * at_p.norm() + pgp.norm() + q.norm();
   if (scale == 0.0) return residual.norm();
@@ -322,7 +328,7 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
   Eigen::LLT<Eigen::Matrix<double, M, M>> r_factor(r);
   if (r_factor.info() != Eigen::Success) return CareStatus::weight_not_positive_definite;
   const Eigen::Matrix<double, M, N> r_inv_bt = r_factor.solve(b.transpose());
-  g_out.noalias() = b * r_inv_bt;
+  g_out.noalias() = b.lazyProduct(r_inv_bt);
   g_out = 0.5 * (g_out + g_out.transpose()).eval();
 
   HMat z(2 * n, 2 * n);

@@ -104,9 +104,9 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
                     std::to_string(residual) + ")";
     return false;
   }
-  gain.noalias() = b.transpose() * p;
+  gain.noalias() = b.transpose().lazyProduct(p);
   gain /= input_weight;
-  const Eigen::Matrix<double, N, N> closed = a - b * gain;
+  const Eigen::Matrix<double, N, N> closed = a - b.lazyProduct(gain);
   // The hot path (why == nullptr) only needs "Hurwitz or not": a proof from
   // powers of exp(closed h) is cheaper than the eigenvalues, which are
   // computed when it fails and whenever a diagnosis is wanted.
@@ -197,8 +197,8 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
   }
 
   // Conversion unit (DEFINITION.md section 4): G_a = -C_g A_k^-1 B_tilde + D_g.
-  const M11 a_k = plant.a_bar - plant.b_bar * c.k;
-  const M11x3 response = Eigen::PartialPivLU<M11>(a_k).solve(plant.b_tilde);
+  const M11 a_k = plant.a_bar - plant.b_bar.lazyProduct(c.k);
+  const M11x3 response = cd::solve_general<11, 3>(a_k, plant.b_tilde);
   c.g_a.noalias() = -plant.c_g * response;
   c.g_a.col(0) += plant.d_g_col;
   const Eigen::JacobiSVD<M3> svd(c.g_a);
@@ -224,7 +224,7 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
   M20& a = c.a_closed;
   a.setZero();
   a.topLeftCorner<11, 11>() = plant.a;
-  a.topRows<11>().noalias() += plant.b * ci;
+  a.topRows<11>().noalias() += plant.b.lazyProduct(ci);
   for (int i = 0; i < 3; ++i) {
     a(position_offset + i, u + i) = 1.0;                  // p' = [u v w] at psi = 0
     a(outer_integrator_offset + i, position_offset + i) = 1.0;  // x_p' = p - P_ref
