@@ -346,26 +346,37 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
   bool scaling = true;
   bool converged = false;
   bool final_step = false;
-  Iterate next(work.rows(), 2 * n);
+  // Two buffers whose roles alternate (Z_k and Z_k^-1 -> Z_{k+1}), so no
+  // iterate is copied or swapped element by element.
+  Iterate other(work.rows(), 2 * n);
+  Iterate* current = &work;
+  Iterate* next = &other;
   for (int k = 0; k < settings.max_iterations; ++k) {
     iterations = k + 1;
     // log|det Z| from the pivots: the determinant itself over/underflows.
     double log_abs_det = 0.0;
-    next = work;
+    *next = *current;
     bool inverted;
-    if constexpr (Rows == Eigen::Dynamic) inverted = gauss_jordan_inverse<H>(next, log_abs_det);
-    else inverted = gauss_jordan_inverse_padded<Rows, H>(next, log_abs_det, scaling);
+    if constexpr (Rows == Eigen::Dynamic) inverted = gauss_jordan_inverse<H>(*next, log_abs_det);
+    else inverted = gauss_jordan_inverse_padded<Rows, H>(*next, log_abs_det, scaling);
     if (!inverted) return CareStatus::singular_iterate;
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
-    // ||Z_k^-1||, for the error estimate below (only once scaling is off).
-    const double inverse_norm = scaling ? 0.0 : norm1(next);
-    next *= 0.5 / c;
-    next.noalias() += (0.5 * c) * work;
-    if (!all_finite(next)) return CareStatus::non_finite;
-    const double next_norm = norm1(next);
-    const double step = norm1(next - work);
+    // One pass over the columns: Z_{k+1} = (Z_k^-1 / c + c Z_k) / 2 in place
+    // of the inverse, with the 1-norms of Z_k^-1 (for the error estimate
+    // below, once scaling is off), of Z_{k+1} and of Z_{k+1} - Z_k.
+    const double alpha = 0.5 / c, beta = 0.5 * c;
+    double inverse_norm = 0.0, next_norm = 0.0, step = 0.0;
+    for (Eigen::Index j = 0; j < 2 * n; ++j) {
+      auto column = next->col(j);
+      const auto previous = current->col(j);
+      if (!scaling) inverse_norm = std::max(inverse_norm, column.cwiseAbs().sum());
+      column = alpha * column + beta * previous;
+      next_norm = std::max(next_norm, column.cwiseAbs().sum());
+      step = std::max(step, (column - previous).cwiseAbs().sum());
+    }
+    if (!all_finite(*next)) return CareStatus::non_finite;
     const double change = step / next_norm;
-    work.swap(next);
+    std::swap(current, next);
     // Unscaled Newton: Z_{k+1} - S = Z_k^-1 (Z_k - S)^2 / 2, and ||Z_k - S|| is
     // about ||Z_{k+1} - Z_k|| once converging, so the relative error of Z_{k+1}
     // is about ||Z_k^-1|| step^2 / (2 ||Z_{k+1}||): below the tolerance, Z_{k+1}
@@ -384,7 +395,7 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
     if (change < settings.stop_scaling_below) scaling = false;
   }
   if (!converged) return CareStatus::not_converged;
-  z = work.topRows(2 * n);
+  z = current->topRows(2 * n);
 
   // Rank below n: the stable subspace is not a graph [I; P] (no stabilising
   // solution, e.g. an unstabilisable mode).
