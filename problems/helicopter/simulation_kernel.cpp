@@ -266,18 +266,54 @@ double loop_max_real(const M20& a_closed, const M20& phi_power) {
 }
 
 // Steady states of the three unit steps (A x_ss = -B r, B r = -e_{17+i}),
-// the ITAE offsets P_ref - x_ss,p (zero up to rounding for an integrating
-// loop) and the steady-state inputs d = C_d x_ss.
+// the ITAE offsets P_ref - x_ss,p (zero for an integrating loop) and the
+// steady-state inputs d = C_d x_ss.
 struct SteadyStates {
   M20x3 x_ss;
   Eigen::Matrix3d offset;
   Eigen::Matrix<double, 4, 3> input;
 };
 
+// The steady states from the loop's structure, checked: at rest after a
+// unit step P_ref = e_i every plant state (velocities, attitudes, rates,
+// flapping, yaw), the plant inputs and the inner integrators are zero and
+// the position is e_i (DEFINITION.md section 5's loop: p' = [u v w],
+// x_p' = p - P_ref, the flapping and rate rows force the attitudes to zero,
+// the integrators x_i' = y - r the references). The outer integrators x_p then
+// follow from three rows, w' and the phi and theta integrators, in which
+// x_p enters through the conversion unit. The candidate is kept when it
+// solves A x_ss = e_{17+i} to rounding (||A x_ss - e||_inf <= 64 eps
+// ||A||_inf ||x_ss||_inf); any other loop (a model file that breaks the
+// structure) gets the general solve. The candidate saves a 20 x 20
+// elimination, a chain of 20 dependent steps.
+bool structured_steady_states(const M20& a, M20x3& x_ss) {
+  constexpr int rows[3] = {2, 14, 15};  // w', x_i,phi', x_i,theta'
+  Eigen::Matrix3d m, rhs;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      m(r, c) = a(rows[r], integrator_row + c);
+      rhs(r, c) = -a(rows[r], position_row + c);
+    }
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(m);
+  if (!(std::abs(lu.determinant()) > 0.0)) return false;
+  x_ss.setZero();
+  x_ss.middleRows<3>(position_row).setIdentity();
+  x_ss.middleRows<3>(integrator_row) = lu.solve(rhs);
+  M20x3 residual;
+  residual.noalias() = a.lazyProduct(x_ss);
+  for (int i = 0; i < 3; ++i) residual(integrator_row + i, i) -= 1.0;
+  const double a_norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  const double bound = 64.0 * std::numeric_limits<double>::epsilon() * a_norm *
+                       x_ss.cwiseAbs().maxCoeff();
+  return residual.cwiseAbs().maxCoeff() <= bound;
+}
+
 void steady_states(const M20& a_closed, const M4x20& c_input, SteadyStates& out) {
-  M20x3 unit = M20x3::Zero();
-  for (int i = 0; i < 3; ++i) unit(integrator_row + i, i) = 1.0;
-  out.x_ss = control::detail::solve_general<20, 3>(a_closed, unit);
+  if (!structured_steady_states(a_closed, out.x_ss)) {
+    M20x3 unit = M20x3::Zero();
+    for (int i = 0; i < 3; ++i) unit(integrator_row + i, i) = 1.0;
+    out.x_ss = control::detail::solve_general<20, 3>(a_closed, unit);
+  }
   out.offset = Eigen::Matrix3d::Identity() - out.x_ss.middleRows<3>(position_row);
   out.input.noalias() = c_input * out.x_ss;
 }
