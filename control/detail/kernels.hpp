@@ -755,18 +755,25 @@ Eigen::Matrix<double, N, N> expm(const Eigen::Matrix<double, N, N>& a) {
   return result;
 }
 
-// True when powers of E = exp(a h), h = 1/||a||_1, prove every eigenvalue of
-// a to have a negative real part: the spectral radius of E is at most
-// ||E^m||^(1/m) in any norm, so ||E^m||_1 < 1/2 for some m = 2^k, k <=
-// max_squarings, gives rho(E) < 1. False means "not proved" (slow modes,
-// large transients, instability), not "unstable": callers then compute the
-// eigenvalues. With ||a h|| = 1 the exponential needs no squaring, and the
-// horizon m h reaches 2^14 / ||a||_1.
+// True when powers of the Cayley transform C = (I - t a)^-1 (I + t a),
+// t = 1/||a||_1, prove every eigenvalue of a to have a negative real part:
+// C has the eigenvalues (1 + t lambda) / (1 - t lambda), of modulus below 1
+// exactly when Re lambda < 0 (the map takes the open left half plane onto
+// the open unit disc; it is the [1/1] Pade approximant of exp(2 t lambda),
+// A-stable like every diagonal one), and rho(C) <= ||C^m||^(1/m) in any
+// norm, so ||C^m||_1 < 1/2 for some m = 2^k, k <= max_squarings, proves it.
+// With t ||a|| = 1 no eigenvalue maps near -1, and a slow mode decays like
+// exp(2 t Re lambda) per power: the horizon reaches 2^15 / ||a||_1. One
+// solve instead of the exponential's Pade products. False means "not
+// proved" (slow modes, large transients, instability, a singular I - t a),
+// not "unstable": callers then compute the eigenvalues.
 template <int N>
 bool proves_hurwitz(const Eigen::Matrix<double, N, N>& a, int max_squarings = 14) {
   const double norm = norm1(a);
   if (!(norm > 0.0) || !std::isfinite(norm)) return false;
-  Eigen::Matrix<double, N, N> power = expm<N>(a / norm);
+  const Eigen::Matrix<double, N, N> scaled = a / norm;
+  const Eigen::Matrix<double, N, N> identity = Eigen::Matrix<double, N, N>::Identity(a.rows(), a.cols());
+  Eigen::Matrix<double, N, N> power = solve_general<N, N>(identity - scaled, identity + scaled);
   for (int k = 0; k <= max_squarings; ++k) {
     if (k > 0) power = square_product<N>(power, power);
     const double power_norm = norm1(power);
