@@ -629,11 +629,11 @@ Eigen::Matrix<double, N, N> square_product(const Eigen::Matrix<double, N, N>& a,
 // are then exact eigenvalues of a matrix that close to a (a Q - Q T = R
 // gives (a - R Q') Q = Q T), the same backward error as the QR algorithm's up
 // to a small factor, and they include the rightmost ones, since the subspace
-// is the limit of the subspace iteration. nullopt when that does not happen within max_squarings (two
-// rightmost groups with the same real part, a gap too small for the horizon,
-// a non-finite power): callers then use max_real_eigenvalue. GCC 12's false
-// positive of least_squares_colpiv (Eigen's 8-wide reductions) is silenced
-// here too, for this function only.
+// is the limit of the subspace iteration. nullopt when that does not happen
+// within max_squarings (two rightmost groups with the same real part, a gap
+// too small for the horizon, a non-finite a or power): callers then use
+// max_real_eigenvalue. GCC 12's false positive of least_squares_colpiv
+// (Eigen's 8-wide reductions) is silenced here too, for this function only.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
@@ -771,9 +771,10 @@ template <int N>
 bool proves_hurwitz(const Eigen::Matrix<double, N, N>& a, int max_squarings = 14) {
   const double norm = norm1(a);
   if (!(norm > 0.0) || !std::isfinite(norm)) return false;
-  const Eigen::Matrix<double, N, N> scaled = a / norm;
-  const Eigen::Matrix<double, N, N> identity = Eigen::Matrix<double, N, N>::Identity(a.rows(), a.cols());
-  Eigen::Matrix<double, N, N> power = solve_general<N, N>(identity - scaled, identity + scaled);
+  using Mat = Eigen::Matrix<double, N, N>;
+  const Mat scaled = a / norm;
+  const Mat identity = Mat::Identity(a.rows(), a.cols());
+  Mat power = solve_general<N, N>(identity - scaled, identity + scaled);
   for (int k = 0; k <= max_squarings; ++k) {
     if (k > 0) power = square_product<N>(power, power);
     const double power_norm = norm1(power);

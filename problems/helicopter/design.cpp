@@ -108,7 +108,7 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   gain /= input_weight;
   const Eigen::Matrix<double, N, N> closed = a - b.lazyProduct(gain);
   // The hot path (why == nullptr) only needs "Hurwitz or not": a proof from
-  // powers of exp(closed h) is cheaper than the eigenvalues, which are
+  // powers of closed's Cayley transform is cheaper than the eigenvalues, which are
   // computed when it fails and whenever a diagnosis is wanted.
   if (!why && cd::proves_hurwitz<N>(closed)) {
     max_real = -std::numeric_limits<double>::infinity();  // not computed

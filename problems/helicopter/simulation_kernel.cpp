@@ -216,10 +216,18 @@ void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
     }
 }
 
-// Phi^(b 2^k), k < count.
+// Phi^(b 2^k), k < count, each the square of the one before.
 struct BlockPowers {
   M20 power[10];
   int count = 0;
+  void start(const M20& phi_block) {
+    power[0] = phi_block;
+    count = 1;
+  }
+  void square_last() {
+    multiply(power[count], power[count - 1], power[count - 1]);
+    ++count;
+  }
 };
 
 // Stability certificate: rho(Phi) <= ||Phi^m||^(1/m) in any norm, so
@@ -237,13 +245,9 @@ struct BlockPowers {
 // the powers tried, Phi^(b 2^k) for k < count: the block starts use them,
 // and the search for the rightmost eigenvalues goes on from the last.
 bool certify_stable(const M20& phi_block, double margin, double dt, BlockPowers& squares) {
-  squares.power[0] = phi_block;
-  squares.count = 1;
+  squares.start(phi_block);
   for (int k = 0, m = b; k <= 9; ++k, m *= 2) {
-    if (k > 0) {
-      multiply(squares.power[k], squares.power[k - 1], squares.power[k - 1]);
-      squares.count = k + 1;
-    }
+    if (k > 0) squares.square_last();
     const double bound = 0.5 * std::exp(-margin * dt * m);
     const double norm = control::detail::norm1(squares.power[k]);
     if (norm < bound) return true;
@@ -258,7 +262,6 @@ bool certify_stable(const M20& phi_block, double margin, double dt, BlockPowers&
 // at least 65536 b dt -- from the Francis QR of all eigenvalues.
 double loop_max_real(const M20& a_closed, const M20& phi_power) {
   constexpr int more_squarings = 16;
-  if (!control::detail::all_finite(a_closed)) return std::numeric_limits<double>::infinity();
   if (const auto rightmost =
           control::detail::rightmost_real_part<20>(a_closed, phi_power, more_squarings))
     return *rightmost;
@@ -345,16 +348,10 @@ using BlockStarts = Eigen::Matrix<double, n, 3 * max_blocks>;
 
 void block_starts(BlockPowers& squares, const M20& phi_block, const M20x3& x_ss, int blocks,
                   BlockStarts& starts) {
-  if (squares.count == 0) {
-    squares.power[0] = phi_block;
-    squares.count = 1;
-  }
+  if (squares.count == 0) squares.start(phi_block);
   starts.leftCols<3>() = -x_ss;
   for (int filled = 1, k = 0; filled < blocks; filled *= 2, ++k) {
-    if (k == squares.count) {
-      multiply(squares.power[k], squares.power[k - 1], squares.power[k - 1]);
-      squares.count = k + 1;
-    }
+    if (k == squares.count) squares.square_last();
     const int m = std::min(filled, blocks - filled);
     multiply(starts.middleCols(3 * filled, 3 * m), squares.power[k], starts.leftCols(3 * m));
   }
