@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+source scripts/generator.sh
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DOPTBENCH_BUILD_TESTS=OFF -DOPTBENCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build/release -j"$(nproc)" --target optbench
 suite=${1:-suites/quick.json}

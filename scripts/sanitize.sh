@@ -44,6 +44,7 @@
 # them, and compilers warn spuriously under -fsanitize.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/generator.sh
 build_dir=${OPTBENCH_ASAN_DIR:-build/asan}
 jobs=${OPTBENCH_JOBS:-$(nproc)}
 default_targets="core_tests control_tests optimizer_tests classic_tests bbob_tests helicopter_tests sysid_tests lqi_tests command_tests harness_tests reliability_tests fuzz_corpus_tests optbench"

@@ -3,7 +3,7 @@
 # Idempotent: installs only what is missing, quiet when everything is there.
 set -euo pipefail
 packages=(
-  build-essential cmake git
+  build-essential cmake ninja-build git
   libeigen3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
   libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy

@@ -9,6 +9,7 @@ started=$(date +%s)
 # pagmo (bench) is not needed by the tests; clang is, for the sanitizer stage.
 sanitize=${OPTBENCH_SANITIZE_TESTS:-1}
 OPTBENCH_SETUP_SANITIZER=$([[ $sanitize != 0 ]] && echo 1 || echo 0) scripts/setup.sh
+source scripts/generator.sh
 jobs=$(nproc)
 # Benchmarks are built and run by scripts/bench_*.sh, not by the test command.
 # Warnings are printed but not fatal: GCC 12 emits false positives from inside
