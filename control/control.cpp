@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -36,6 +38,48 @@ void require_shapes(const Matrix& a, const Matrix& b, const Matrix& q, const Mat
                       std::to_string(b.cols()) + ", Q " + std::to_string(q.rows()) + "x" +
                       std::to_string(q.cols()) + ", R " + std::to_string(r.rows()) + "x" +
                       std::to_string(r.cols()));
+}
+
+// Y (p x q, p, q <= 2) with S' Y + Y T = C, for the diagonal blocks S, T of
+// a real Schur form: the Kronecker system (I_q (x) S' + T' (x) I_p) vec Y =
+// vec C of order pq <= 4 by Gaussian elimination with partial pivoting. Its
+// eigenvalues are the sums lambda_i(S) + lambda_j(T); a pivot at most
+// 1e-14 * scale (scale = max |T| of the whole Schur form) means such a sum
+// is zero to rounding, and the Lyapunov equation is singular.
+Matrix solve_small_sylvester(const Matrix& s, const Matrix& t, const Matrix& c, double scale) {
+  const Eigen::Index p = s.rows(), q = t.rows(), order = p * q;
+  double k[4][5] = {};  // the system, its right-hand side in column `order`
+  for (Eigen::Index j = 0; j < q; ++j)
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const Eigen::Index r = i + p * j;
+      for (Eigen::Index l = 0; l < q; ++l)
+        for (Eigen::Index m = 0; m < p; ++m) {
+          double entry = 0.0;
+          if (l == j) entry += s(m, i);  // (S' Y)(i, j) = sum_m S(m, i) Y(m, j)
+          if (m == i) entry += t(l, j);  // (Y T)(i, j) = sum_l Y(i, l) T(l, j)
+          k[r][m + p * l] = entry;
+        }
+      k[r][order] = c(i, j);
+    }
+  for (Eigen::Index col = 0; col < order; ++col) {
+    Eigen::Index pivot = col;
+    for (Eigen::Index r = col + 1; r < order; ++r)
+      if (std::abs(k[r][col]) > std::abs(k[pivot][col])) pivot = r;
+    if (!(std::abs(k[pivot][col]) > 1e-14 * scale))
+      throw NumericalError("Lyapunov equation is singular: eigenvalues of A and -A' coincide");
+    if (pivot != col) std::swap(k[pivot], k[col]);
+    for (Eigen::Index r = col + 1; r < order; ++r) {
+      const double factor = k[r][col] / k[col][col];
+      for (Eigen::Index e = col; e <= order; ++e) k[r][e] -= factor * k[col][e];
+    }
+  }
+  Matrix y(p, q);
+  for (Eigen::Index r = order - 1; r >= 0; --r) {
+    double sum = k[r][order];
+    for (Eigen::Index e = r + 1; e < order; ++e) sum -= k[r][e] * y(e % p, e / p);
+    y(r % p, r / p) = sum / k[r][r];
+  }
+  return y;
 }
 }  // namespace
 
@@ -110,33 +154,45 @@ CareSolution solve_care(const Matrix& a, const Matrix& b, const Matrix& q, const
 }
 
 Matrix solve_lyapunov(const Matrix& a, const Matrix& w) {
-  // A = U T U* (complex Schur). With Y = U* X U and V = U* W U the equation
-  // becomes T* Y + Y T + V = 0, solved column by column: T* + t_jj I is lower
-  // triangular (Bartels & Stewart 1972, Comm. ACM 15:820-826).
+  // A = U T U' (real Schur form: T quasi-upper triangular, 1x1 blocks for
+  // real eigenvalues and 2x2 blocks for complex pairs). With Y = U' X U and
+  // V = U' W U the equation becomes T'Y + YT + V = 0. T' is block lower
+  // triangular, so block (I, J) of Y solves the small Sylvester equation
+  //   T_II' Y_IJ + Y_IJ T_JJ = -V_IJ - sum_{K<I} T_KI' Y_KJ - sum_{K<J} Y_IK T_KJ
+  // once the blocks above it and to its left are known (Bartels & Stewart
+  // 1972, Comm. ACM 15:820-826, on the real Schur form; Golub & Van Loan,
+  // "Matrix Computations", 4th ed. 2013, section 7.6.3). Real arithmetic
+  // throughout: the Schur form is the one the eigenvalue solver computes.
   const Eigen::Index n = a.rows();
   if (a.cols() != n || w.rows() != n || w.cols() != n)
     throw ConfigError("Lyapunov equation: A and W must be square of the same size");
-  Eigen::ComplexSchur<Matrix> schur(a);
+  const Eigen::RealSchur<Matrix> schur(a);
   if (schur.info() != Eigen::Success) throw NumericalError("Lyapunov equation: Schur form failed");
-  const Eigen::MatrixXcd& t = schur.matrixT();
-  const Eigen::MatrixXcd& u = schur.matrixU();
-  const Eigen::MatrixXcd v = u.adjoint() * w.cast<std::complex<double>>() * u;
-  Eigen::MatrixXcd y(n, n);
-  const Eigen::MatrixXcd t_adjoint = t.adjoint();
+  const Matrix& t = schur.matrixT();
+  const Matrix& u = schur.matrixU();
+  const Matrix v = u.transpose() * w * u;
+  // First row of every diagonal block (RealSchur leaves exact zeros below
+  // the diagonal outside the 2x2 blocks), then n.
+  std::vector<Eigen::Index> block_start;
+  for (Eigen::Index i = 0; i < n; i += (i + 1 < n && t(i + 1, i) != 0.0) ? 2 : 1)
+    block_start.push_back(i);
+  block_start.push_back(n);
   const double scale = t.cwiseAbs().maxCoeff();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    Eigen::VectorXcd rhs = -v.col(j);
-    for (Eigen::Index k = 0; k < j; ++k) rhs -= y.col(k) * t(k, j);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      std::complex<double> sum = rhs(i);
-      for (Eigen::Index k = 0; k < i; ++k) sum -= t_adjoint(i, k) * y(k, j);
-      const std::complex<double> pivot = t_adjoint(i, i) + t(j, j);
-      if (std::abs(pivot) <= 1e-14 * scale)
-        throw NumericalError("Lyapunov equation is singular: eigenvalues of A and -A' coincide");
-      y(i, j) = sum / pivot;
+  const std::size_t blocks = block_start.size() - 1;
+  Matrix y = Matrix::Zero(n, n);
+  for (std::size_t jb = 0; jb < blocks; ++jb) {
+    const Eigen::Index col = block_start[jb], q = block_start[jb + 1] - col;
+    Matrix rhs = -v.middleCols(col, q);
+    if (col > 0) rhs.noalias() -= y.leftCols(col) * t.block(0, col, col, q);
+    for (std::size_t ib = 0; ib < blocks; ++ib) {
+      const Eigen::Index row = block_start[ib], p = block_start[ib + 1] - row;
+      Matrix c = rhs.middleRows(row, p);
+      if (row > 0) c.noalias() -= t.block(0, row, row, p).transpose() * y.block(0, col, row, q);
+      y.block(row, col, p, q) = solve_small_sylvester(t.block(row, row, p, p),
+                                                      t.block(col, col, q, q), c, scale);
     }
   }
-  Matrix x = (u * y * u.adjoint()).real();
+  Matrix x = u * y * u.transpose();
   return 0.5 * (x + x.transpose());
 }
 
@@ -225,23 +281,37 @@ double max_real_eigenvalue(const Matrix& a) { return eigenvalues(a).real().maxCo
 bool is_hurwitz(const Matrix& a, double margin) { return max_real_eigenvalue(a) < -margin; }
 
 Eigen::MatrixXcd frequency_response(const StateSpace& s, double omega) {
+  // (j w I - A) X = B with X = X_re + j X_im as one real system of twice the
+  // order, [-A  -w I; w I  -A] [X_re; X_im] = [B; 0]: the real LU and
+  // products the library instantiates anyway, and no complex ones.
   const Eigen::Index n = s.A.rows();
-  Eigen::MatrixXcd resolvent = -s.A.cast<std::complex<double>>();
-  resolvent.diagonal().array() += std::complex<double>(0.0, omega);
-  const Eigen::MatrixXcd x =
-      Eigen::PartialPivLU<Eigen::MatrixXcd>(resolvent).solve(s.B.cast<std::complex<double>>());
-  Eigen::MatrixXcd g = s.C.cast<std::complex<double>>() * x;
-  if (s.D.size() != 0) g += s.D.cast<std::complex<double>>();
-  (void)n;
+  Matrix system(2 * n, 2 * n);
+  system << -s.A, -omega * Matrix::Identity(n, n), omega * Matrix::Identity(n, n), -s.A;
+  Matrix rhs = Matrix::Zero(2 * n, s.B.cols());
+  rhs.topRows(n) = s.B;
+  const Matrix x = Eigen::PartialPivLU<Matrix>(system).solve(rhs);
+  Matrix re = s.C * x.topRows(n);
+  if (s.D.size() != 0) re += s.D;
+  const Matrix im = s.C * x.bottomRows(n);
+  Eigen::MatrixXcd g(re.rows(), re.cols());
+  g.real() = re;
+  g.imag() = im;
   return g;
 }
 
 Matrix singular_values(const StateSpace& s, const Vector& omegas) {
+  // The singular values of G = G_re + j G_im are those of the real matrix
+  // [G_re -G_im; G_im G_re], each twice (it is G acting on [Re x; Im x]):
+  // every second one of its descending list.
   const Eigen::Index count = std::min(s.C.rows(), s.B.cols());
   Matrix out(count, omegas.size());
   for (Eigen::Index k = 0; k < omegas.size(); ++k) {
-    Eigen::JacobiSVD<Eigen::MatrixXcd> svd(frequency_response(s, omegas(k)));
-    out.col(k) = svd.singularValues().head(count);
+    const Eigen::MatrixXcd g = frequency_response(s, omegas(k));
+    const Eigen::Index rows = g.rows(), cols = g.cols();
+    Matrix real_form(2 * rows, 2 * cols);
+    real_form << g.real(), -g.imag(), g.imag(), g.real();
+    const Eigen::JacobiSVD<Matrix> svd(real_form);
+    for (Eigen::Index i = 0; i < count; ++i) out(i, k) = svd.singularValues()(2 * i);
   }
   return out;
 }

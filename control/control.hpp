@@ -62,7 +62,7 @@ CareSolution solve_care(const Matrix& a, const Matrix& b, const Matrix& q, const
 double care_relative_residual(const Matrix& a, const Matrix& b, const Matrix& q, const Matrix& r,
                               const Matrix& p);
 
-// A'X + XA + W = 0 (Bartels & Stewart 1972 on the complex Schur form).
+// A'X + XA + W = 0 (Bartels & Stewart 1972 on the real Schur form).
 // Throws NumericalError if A and -A' share an eigenvalue (singular equation).
 Matrix solve_lyapunov(const Matrix& a, const Matrix& w);
 

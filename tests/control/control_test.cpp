@@ -143,6 +143,75 @@ TEST(Lyapunov, ResidualOnRandomStableMatrix) {
   EXPECT_LT((a.transpose() * x + x * a + w).norm(), 1e-13 * x.norm());
 }
 
+TEST(Lyapunov, ComplexPairsAndNonSymmetricWeight) {
+  // Lightly damped pairs (the 2x2 blocks of the real Schur form), a real
+  // pole, and a W that is not symmetric: the residual of the symmetric part
+  // of the equation (the solver returns the symmetric X of (W + W')/2).
+  Matrix a = Matrix::Zero(7, 7);
+  a.block(0, 0, 2, 2) = mat({{-0.01, 3.0}, {-3.0, -0.01}});
+  a.block(2, 2, 2, 2) = mat({{-0.5, 40.0}, {-0.2, -0.5}});
+  a.block(4, 4, 2, 2) = mat({{-2.0, 1.0}, {-1.0, -2.0}});
+  a(6, 6) = -7.0;
+  optbench::Rng rng(11);
+  Matrix mix(7, 7), w(7, 7);
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) {
+      mix(i, j) = rng.uniform(-1.0, 1.0) + (i == j ? 2.0 : 0.0);
+      w(i, j) = rng.uniform(-1.0, 1.0);
+    }
+  a = mix * a * mix.inverse();  // the same spectrum, no longer block diagonal
+  const Matrix x = control::solve_lyapunov(a, w);
+  const Matrix w_sym = 0.5 * (w + w.transpose());
+  EXPECT_LT((a.transpose() * x + x * a + w_sym).norm(), 1e-11 * x.norm());
+  EXPECT_EQ((x - x.transpose()).norm(), 0.0);
+}
+
+TEST(Lyapunov, SingularEquationIsANumericalError) {
+  // Eigenvalues +-2i: lambda + conj(lambda) = 0, so A'X + XA is singular.
+  EXPECT_THROW(control::solve_lyapunov(mat({{0.0, 2.0}, {-2.0, 0.0}}), Matrix::Identity(2, 2)),
+               optbench::NumericalError);
+  // A zero eigenvalue beside a stable one.
+  EXPECT_THROW(control::solve_lyapunov(mat({{0.0, 1.0}, {0.0, -1.0}}), Matrix::Identity(2, 2)),
+               optbench::NumericalError);
+}
+
+TEST(Sigma, MatchesTheComplexSvdOfTheFrequencyResponse) {
+  // Two inputs, three outputs, a lightly damped pair: the singular values
+  // from the real form agree with those of G(jw) computed by hand from
+  // the eigenvalues of G^H G (2x2, closed form).
+  const Matrix a = mat({{-0.1, 5.0, 0.0}, {-5.0, -0.1, 1.0}, {0.0, 0.0, -2.0}});
+  const Matrix b = mat({{1.0, 0.0}, {0.0, 1.0}, {1.0, -1.0}});
+  const Matrix c = mat({{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {1.0, 1.0, 1.0}});
+  control::StateSpace s{a, b, c, mat({{0.0, 0.1}, {0.0, 0.0}, {0.2, 0.0}})};
+  const auto omegas = control::logspace(-1, 2, 7);
+  const Matrix sv = control::singular_values(s, omegas);
+  ASSERT_EQ(sv.rows(), 2);
+  for (Eigen::Index k = 0; k < omegas.size(); ++k) {
+    const Eigen::MatrixXcd g = control::frequency_response(s, omegas(k));
+    const Eigen::Matrix2cd h = g.adjoint() * g;  // Hermitian, eigenvalues sigma^2
+    const double mean = 0.5 * (h(0, 0).real() + h(1, 1).real());
+    const double half_gap =
+        std::sqrt(0.25 * std::pow(h(0, 0).real() - h(1, 1).real(), 2) + std::norm(h(0, 1)));
+    EXPECT_NEAR(sv(0, k), std::sqrt(mean + half_gap), 1e-12 * sv(0, k));
+    EXPECT_NEAR(sv(1, k), std::sqrt(mean - half_gap), 1e-9 * sv(0, k));
+  }
+}
+
+TEST(FrequencyResponse, ResolventSolvesTheComplexSystem) {
+  const Matrix a = mat({{-0.1, 5.0, 0.0}, {-5.0, -0.1, 1.0}, {0.0, 0.0, -2.0}});
+  const Matrix b = mat({{1.0}, {0.0}, {2.0}});
+  const Matrix c = mat({{0.0, 1.0, 1.0}});
+  control::StateSpace s{a, b, c, mat({{0.5}})};
+  for (const double omega : {0.0, 0.3, 4.9, 50.0}) {
+    const Eigen::MatrixXcd g = control::frequency_response(s, omega);
+    Eigen::MatrixXcd resolvent = -a.cast<std::complex<double>>();
+    resolvent.diagonal().array() += std::complex<double>(0.0, omega);
+    const Eigen::MatrixXcd x = resolvent.fullPivLu().solve(b.cast<std::complex<double>>());
+    const std::complex<double> expected = (c.cast<std::complex<double>>() * x)(0, 0) + 0.5;
+    EXPECT_LT(std::abs(g(0, 0) - expected), 1e-13 * std::abs(expected)) << "omega " << omega;
+  }
+}
+
 TEST(Stability, EigenvalueChecks) {
   EXPECT_TRUE(control::is_hurwitz(mat({{-1, 5}, {0, -2}})));
   EXPECT_FALSE(control::is_hurwitz(mat({{0, 1}, {-1, 0}})));
