@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include "optbench/control/control.hpp"
 #include "optbench/control/controller_json.hpp"
 #include "optbench/control/detail/crossings.hpp"
 #include "optbench/core/errors.hpp"
@@ -50,11 +51,10 @@ Names concat(Names a, const Names& b) {
   return a;
 }
 
+// The scalar loop c (j omega I - a)^-1 b of the first input and output.
 std::complex<double> loop_value(const Matrix& a, const Matrix& b, const Matrix& c, double omega) {
-  Eigen::MatrixXcd m = -a.cast<std::complex<double>>();
-  m.diagonal().array() += std::complex<double>(0.0, omega);
-  const Eigen::VectorXcd x = m.partialPivLu().solve(b.cast<std::complex<double>>().col(0));
-  return (c.cast<std::complex<double>>().row(0) * x)(0);
+  const control::StateSpace loop{a, b.leftCols(1), c.topRows(1), Matrix()};
+  return control::frequency_response(loop, omega)(0, 0);
 }
 
 std::string number(double x) {

@@ -1,7 +1,6 @@
 #include "optbench/problems/sysid/discretise.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
+#include "optbench/control/control.hpp"
 #include "optbench/core/errors.hpp"
 
 namespace optbench::sysid {
@@ -17,7 +16,9 @@ DiscreteSystem discretise(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, do
   augmented.topLeftCorner(n, n) = a * step;
   augmented.block(0, n, n, m) = b * step;
   augmented.block(n, n + m, m, m) = Eigen::MatrixXd::Identity(m, m) * step;
-  const Eigen::MatrixXd e = augmented.exp();
+  // The control library's exponential (scaling and squaring, Higham 2005),
+  // compiled there once.
+  const Eigen::MatrixXd e = control::expm(augmented);
   if (!e.allFinite()) throw NumericalError("discretise: matrix exponential is not finite");
   DiscreteSystem d;
   d.phi = e.topLeftCorner(n, n);
