@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/margins.hpp"
 
 namespace optbench::control {
 
@@ -281,32 +282,22 @@ double max_real_eigenvalue(const Matrix& a) { return eigenvalues(a).real().maxCo
 bool is_hurwitz(const Matrix& a, double margin) { return max_real_eigenvalue(a) < -margin; }
 
 Eigen::MatrixXcd frequency_response(const StateSpace& s, double omega) {
-  // (j w I - A) X = B with X = X_re + j X_im as one real system of twice the
-  // order, [-A  -w I; w I  -A] [X_re; X_im] = [B; 0]: the real LU and
-  // products the library instantiates anyway, and no complex ones.
-  const Eigen::Index n = s.A.rows();
-  Matrix system(2 * n, 2 * n);
-  system << -s.A, -omega * Matrix::Identity(n, n), omega * Matrix::Identity(n, n), -s.A;
-  Matrix rhs = Matrix::Zero(2 * n, s.B.cols());
-  rhs.topRows(n) = s.B;
-  const Matrix x = Eigen::PartialPivLU<Matrix>(system).solve(rhs);
-  Matrix re = s.C * x.topRows(n);
-  if (s.D.size() != 0) re += s.D;
-  const Matrix im = s.C * x.bottomRows(n);
-  Eigen::MatrixXcd g(re.rows(), re.cols());
-  g.real() = re;
-  g.imag() = im;
+  Eigen::MatrixXcd g = FrequencyResponse(s.A, s.B, s.C)(omega);
+  if (s.D.size() != 0) g.real() += s.D;
   return g;
 }
 
 Matrix singular_values(const StateSpace& s, const Vector& omegas) {
-  // The singular values of G = G_re + j G_im are those of the real matrix
+  // One Hessenberg reduction for all frequencies (margins.hpp). The singular
+  // values of G = G_re + j G_im are those of the real matrix
   // [G_re -G_im; G_im G_re], each twice (it is G acting on [Re x; Im x]):
   // every second one of its descending list.
+  const FrequencyResponse response(s.A, s.B, s.C);
   const Eigen::Index count = std::min(s.C.rows(), s.B.cols());
   Matrix out(count, omegas.size());
   for (Eigen::Index k = 0; k < omegas.size(); ++k) {
-    const Eigen::MatrixXcd g = frequency_response(s, omegas(k));
+    Eigen::MatrixXcd g = response(omegas(k));
+    if (s.D.size() != 0) g.real() += s.D;
     const Eigen::Index rows = g.rows(), cols = g.cols();
     Matrix real_form(2 * rows, 2 * cols);
     real_form << g.real(), -g.imag(), g.imag(), g.real();

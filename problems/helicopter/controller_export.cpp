@@ -10,9 +10,9 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/control.hpp"
 #include "optbench/control/controller_json.hpp"
 #include "optbench/control/detail/crossings.hpp"
+#include "optbench/control/margins.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/problems/helicopter/noise_objective.hpp"
 
@@ -51,12 +51,6 @@ Names concat(Names a, const Names& b) {
   return a;
 }
 
-// The scalar loop c (j omega I - a)^-1 b of the first input and output.
-std::complex<double> loop_value(const Matrix& a, const Matrix& b, const Matrix& c, double omega) {
-  const control::StateSpace loop{a, b.leftCols(1), c.topRows(1), Matrix()};
-  return control::frequency_response(loop, omega)(0, 0);
-}
-
 std::string number(double x) {
   if (!std::isfinite(x)) return std::isnan(x) ? "NaN" : (x > 0 ? "Inf" : "-Inf");
   char buffer[32];
@@ -68,7 +62,10 @@ std::string number(double x) {
 
 ScalarMargins scalar_margins(const Matrix& a, const Matrix& b, const Matrix& c, double lo,
                              double hi, int points) {
-  const auto at = [&](double log_omega) { return loop_value(a, b, c, std::pow(10.0, log_omega)); };
+  // The scalar loop c (j omega I - a)^-1 b of the first input and output,
+  // one Hessenberg reduction for every frequency.
+  const control::FrequencyResponse loop(a, b.leftCols(1), c.topRows(1));
+  const auto at = [&](double log_omega) { return loop.entry(std::pow(10.0, log_omega), 0, 0); };
   std::vector<double> grid(static_cast<std::size_t>(points));
   std::vector<std::complex<double>> value(grid.size());
   for (std::size_t k = 0; k < grid.size(); ++k) {
