@@ -48,15 +48,16 @@ fs::path work_dir() {
   return dir;
 }
 
-// 2 problems x 2 optimisers x 6 runs; a helicopter run of 6000 evaluations
-// takes about half a second, so a kill after the first files lands mid-suite
-// even on a fast idle machine (the sphere runs are instant).
+// 2 problems x 2 optimisers x 6 runs; a helicopter run of 20000 evaluations
+// takes about half a second (25 us per evaluation), so a kill after the
+// first files lands mid-suite even on a fast idle machine (the sphere runs
+// are instant). At 6000 evaluations the suite often ended before SIGTERM.
 fs::path suite_file() {
   const fs::path path = work_dir() / "suite.json";
   if (!fs::exists(path)) {
     std::ofstream(path) << R"({
       "name": "mpi-test", "master_seed": 11, "runs": 6,
-      "budget": {"evaluations": 6000},
+      "budget": {"evaluations": 20000},
       "problems": [{"label": "helicopter", "name": "helicopter"},
                    {"label": "sphere-5", "name": "sphere", "options": {"dimension": 5}}],
       "optimizers": [{"label": "de", "name": "de"}, {"label": "ga", "name": "ga"}]
