@@ -12,6 +12,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -353,6 +355,16 @@ SuiteInstances::SuiteInstances(const Suite& s, const MakeOptimizer& make_optimiz
                                         : optimizer_registry().make(o.name, o.parameters));
 }
 
+SuiteInstances::SuiteInstances(const Suite& s, std::vector<std::shared_ptr<Problem>> made_problems,
+                               std::vector<std::shared_ptr<Optimizer>> made_optimizers)
+    : suite(s),
+      problems(std::move(made_problems)),
+      optimizers(std::move(made_optimizers)),
+      build(build_info()) {
+  if (problems.size() != suite.problems.size() || optimizers.size() != suite.optimizers.size())
+    throw std::logic_error("SuiteInstances: one problem and one optimiser per suite entry");
+}
+
 SuiteInstances::~SuiteInstances() = default;
 
 RunRecord job_record(const Suite& suite, const Job& job, const Optimizer& optimizer,
@@ -380,28 +392,51 @@ RunRecord job_record(const Suite& suite, const Job& job, const Optimizer& optimi
 }
 
 JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags& stop,
-                       const ExecutionPlace& place) {
+                       const ExecutionPlace& place, const JobHooks& hooks) {
   const Suite& suite = in.suite;
   const auto& p = suite.problems[job.problem];
+  const Problem& problem = *in.problems[job.problem];
   JobOutcome outcome;
   ConvergenceRecorder recorder;
   InterruptObserver interrupt(stop);
-  Observer* observers[] = {&recorder, &interrupt};
+  const std::unique_ptr<Observer> extra = hooks.observer ? hooks.observer(job, problem) : nullptr;
+  std::vector<Observer*> observers{&recorder, &interrupt};
+  if (extra) observers.push_back(extra.get());
   EvaluatorOptions evaluator_options;
   evaluator_options.max_evaluation_seconds = suite.max_evaluation_seconds;
+  if (hooks.evaluator_options) hooks.evaluator_options(problem, evaluator_options);
   const auto start = Clock::now();
   // Anything thrown inside the run fails this run only; the suite goes on.
   // (An interrupt is not an exception: it ends the run through the
   // observer, with stop reason "observer".)
   std::optional<RunResult> result;
-  std::string error;
-  try {
-    result = optimize(*in.optimizers[job.optimizer], *in.problems[job.problem],
-                      problem_termination(suite, p), job.seed, observers, evaluator_options);
-  } catch (...) {
-    error = current_exception_text();
-  }
+  std::exception_ptr thrown;
+  const auto run = [&] {
+    try {
+      result = optimize(*in.optimizers[job.optimizer], problem, problem_termination(suite, p),
+                        job.seed, observers, evaluator_options);
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+  };
+  if (hooks.around_run)
+    hooks.around_run(problem, run);
+  else
+    run();
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (hooks.after_run) hooks.after_run(problem, extra.get());
+  std::string error;
+  if (thrown) {
+    if (hooks.error_text) {
+      error = hooks.error_text(thrown);
+    } else {
+      try {
+        std::rethrow_exception(thrown);
+      } catch (...) {
+        error = current_exception_text();
+      }
+    }
+  }
   if (result && result->stop_reason == StopReason::observer) {
     outcome.abandoned = true;
     return outcome;

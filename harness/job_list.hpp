@@ -22,8 +22,10 @@
 
 namespace optbench {
 
+class Observer;
 class Optimizer;
 class Problem;
+struct EvaluatorOptions;
 struct RunnerOptions;
 struct RunnerSummary;
 
@@ -72,13 +74,17 @@ class SuiteInstances {
  public:
   using MakeOptimizer = std::function<std::unique_ptr<Optimizer>(const SuiteOptimizer&)>;
   explicit SuiteInstances(const Suite& suite, const MakeOptimizer& make_optimizer = {});
+  // Instances a front-end made itself (the Python module's own problems and
+  // optimisers), one per suite entry, in suite order.
+  SuiteInstances(const Suite& suite, std::vector<std::shared_ptr<Problem>> problems,
+                 std::vector<std::shared_ptr<Optimizer>> optimizers);
   ~SuiteInstances();
   SuiteInstances(const SuiteInstances&) = delete;
   SuiteInstances& operator=(const SuiteInstances&) = delete;
 
   const Suite& suite;
-  std::vector<std::unique_ptr<Problem>> problems;
-  std::vector<std::unique_ptr<Optimizer>> optimizers;
+  std::vector<std::shared_ptr<Problem>> problems;
+  std::vector<std::shared_ptr<Optimizer>> optimizers;
   nlohmann::json build;  // build_info(), recorded in every run file
 };
 
@@ -104,10 +110,31 @@ struct JobOutcome {
   std::optional<RunRecord> record;  // set when executed in this process
 };
 
-// Runs one job (anything it throws fails the run, not the suite) and
-// serialises its record; `stop` ends it early (abandoned).
+// What a front-end adds to the execution of a job: the Python module
+// releases its interpreter lock around the run, watches the run with an
+// observer of its own and turns Python exceptions into run errors or suite
+// errors. Every member may be empty (the command line's back-ends use none).
+struct JobHooks {
+  // One more observer of the job's run (after the recorder and the interrupt
+  // observer), made for each job.
+  std::function<std::unique_ptr<Observer>(const Job& job, const Problem& problem)> observer;
+  // Adjusts the evaluator's options for the job's problem.
+  std::function<void(const Problem& problem, EvaluatorOptions& options)> evaluator_options;
+  // Runs `run` (the optimisation itself), e.g. without the interpreter lock.
+  std::function<void(const Problem& problem, const std::function<void()>& run)> around_run;
+  // After the run, before its record: throws to end the suite (a pending
+  // Ctrl-C or protocol error), with the job's observer.
+  std::function<void(const Problem& problem, Observer* observer)> after_run;
+  // The text of what the run threw (the run fails with it); rethrows what
+  // must end the suite instead.
+  std::function<std::string(std::exception_ptr thrown)> error_text;
+};
+
+// Runs one job (anything it throws fails the run, not the suite, unless
+// `hooks.error_text` rethrows it) and serialises its record; `stop` ends it
+// early (abandoned).
 JobOutcome execute_job(const SuiteInstances& instances, const Job& job, const StopFlags& stop,
-                       const ExecutionPlace& place);
+                       const ExecutionPlace& place, const JobHooks& hooks = {});
 
 // The one writer of run files: writes each outcome atomically under its
 // final name, counts it, draws progress and calls the test callback.

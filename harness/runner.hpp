@@ -63,6 +63,21 @@ struct RunnerSummary {
   int signal = 0;  // SIGINT or SIGTERM when a signal interrupted the suite
 };
 
+struct JobHooks;
+class SuiteInstances;
+
+// The suite's jobs one after the other on the calling thread, with the
+// problems and optimisers of `instances` and a front-end's `hooks`
+// (job_list.hpp): the Python module's back-end, whose runs call back into
+// the interpreter. The directory is prepared, and every run recorded and
+// written, exactly as run_suite does; jobs start in suite order (no cost
+// estimate when `estimate_costs` is false: it would evaluate the problems).
+// options.threads still bounds the parallel evaluation of each batch.
+RunnerSummary run_suite_serially(const SuiteInstances& instances,
+                                 const std::filesystem::path& out_dir,
+                                 const RunnerOptions& options, const JobHooks& hooks,
+                                 bool estimate_costs = false);
+
 // For the command line: how many runs failed, which (at most `max_listed`,
 // with their errors) and that `--resume` re-runs them; empty when none failed.
 std::string failure_report(const RunnerSummary& summary, std::size_t max_listed = 10);

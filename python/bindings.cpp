@@ -517,21 +517,28 @@ EvaluatorOptions evaluation_options(const Problem& problem, double max_evaluatio
   return o;
 }
 
+// Makes `problem` (when it is a Python problem) the one of the run in
+// progress on this thread, for as long as it lives.
+class CurrentPythonProblem {
+ public:
+  explicit CurrentPythonProblem(const Problem& problem) : previous_(current_python_problem) {
+    current_python_problem = dynamic_cast<const PythonProblem*>(&problem);
+  }
+  ~CurrentPythonProblem() { current_python_problem = previous_; }
+  CurrentPythonProblem(const CurrentPythonProblem&) = delete;
+  CurrentPythonProblem& operator=(const CurrentPythonProblem&) = delete;
+
+ private:
+  const PythonProblem* previous_;
+};
+
 // One run: core's optimize(), the command line's own call, with the run's
 // Python problem (if any) made known to Python optimisers on this thread.
 // Called without the GIL.
 RunResult run_once(const Optimizer& optimizer, const Problem& problem,
                    const Termination& termination, std::uint64_t seed,
                    std::span<Observer* const> observers, EvaluatorOptions options) {
-  struct CurrentProblem {
-    explicit CurrentProblem(const Problem& p) : previous(current_python_problem) {
-      current_python_problem = dynamic_cast<const PythonProblem*>(&p);
-    }
-    ~CurrentProblem() { current_python_problem = previous; }
-    CurrentProblem(const CurrentProblem&) = delete;
-    CurrentProblem& operator=(const CurrentProblem&) = delete;
-    const PythonProblem* previous;
-  } current(problem);
+  const CurrentPythonProblem current(problem);
   return optbench::optimize(optimizer, problem, termination, seed, observers, options);
 }
 
@@ -749,79 +756,49 @@ PythonSuite prepare_suite(const py::object& source, const py::dict& python_probl
   return ps;
 }
 
-// A suite with Python entries, run by this module: the runs one after the
-// other on this thread (Python code takes the GIL anyway; C++ problems still
-// evaluate their batches in parallel). The directory is prepared as the
-// runner prepares it (lock, suite.json checked or grown, stale temporaries,
-// resume), in suite order (no cost estimate: that would call the Python
-// functions), and each run is recorded and written as the runner writes it,
-// so that load_results, compare, `optbench report` and `optbench export` read
-// it like any other.
+// A suite with Python entries, run by the harness's serial back-end
+// (run_suite_serially): the runs one after the other on this thread (Python
+// code takes the GIL anyway; C++ problems still evaluate their batches in
+// parallel), prepared, recorded and written as every back-end does, in suite
+// order (no cost estimate: that would call the Python functions). The hooks
+// are what Python adds: the GIL released around each run, the run's Python
+// problem made known to Python optimisers, an observer that stops the run on
+// a pending Python error or Ctrl-C, that error raised after the run (it ends
+// the suite; the run is not written), and Python exceptions other than
+// Exception subclasses ending the suite instead of failing one run.
 RunnerSummary run_python_suite(PythonSuite& ps, const std::filesystem::path& out,
                                const RunnerOptions& options) {
-  const Suite& suite = ps.suite;
-  const PreparedRun prepared = prepare_run(suite, out, options, /*estimate_costs=*/false);
-  RunnerSummary summary;
-  summary.selected = prepared.selected;
-  summary.skipped = prepared.skipped;
-  summary.stale_temporaries_removed = prepared.stale_temporaries_removed;
-  const json build = build_info();
-  const ExecutionPlace place{host_name(), 0};
-  for (const Job& job : prepared.pending) {
-    const auto& p = suite.problems[job.problem];
-    const auto& o = suite.optimizers[job.optimizer];
-    const Problem& problem = *ps.problems[job.problem];
-    const auto* python_problem = dynamic_cast<const PythonProblem*>(&problem);
-    ConvergenceRecorder recorder;
-    PythonObserver watcher(python_problem, py::none());
-    Observer* observers[] = {&recorder, &watcher};
-    std::optional<RunResult> result;
-    std::exception_ptr thrown;
-    const auto start = Clock::now();
-    {
-      py::gil_scoped_release release;
-      try {
-        result = run_once(*ps.optimizers[job.optimizer], problem, problem_termination(suite, p),
-                          job.seed, observers,
-                          evaluation_options(problem, suite.max_evaluation_seconds));
-      } catch (...) {
-        thrown = std::current_exception();
-      }
+  const SuiteInstances instances(ps.suite, ps.problems, ps.optimizers);
+  JobHooks hooks;
+  hooks.observer = [](const Job&, const Problem& problem) -> std::unique_ptr<Observer> {
+    return std::make_unique<PythonObserver>(dynamic_cast<const PythonProblem*>(&problem),
+                                            py::none());
+  };
+  hooks.evaluator_options = [](const Problem& problem, EvaluatorOptions& o) {
+    o.parallel = evaluation_options(problem).parallel;
+  };
+  hooks.around_run = [](const Problem& problem, const std::function<void()>& run) {
+    const CurrentPythonProblem current(problem);
+    py::gil_scoped_release release;
+    run();
+  };
+  hooks.after_run = [](const Problem& problem, Observer* observer) {
+    raise_pending(dynamic_cast<const PythonProblem*>(&problem),
+                  *static_cast<PythonObserver*>(observer));
+  };
+  hooks.error_text = [](std::exception_ptr thrown) -> std::string {
+    try {
+      std::rethrow_exception(thrown);
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_Exception)) throw;
+      return exception_text(e);
+    } catch (const std::exception& e) {
+      return e.what();
+    } catch (...) {
+      return "an exception not derived from std::exception";
     }
-    // Ctrl-C or a protocol error ends the suite; this run is not written.
-    raise_pending(python_problem, watcher);
-    // Anything else thrown fails this run only (as in the runner).
-    std::string error;
-    if (thrown) {
-      try {
-        std::rethrow_exception(thrown);
-      } catch (py::error_already_set& e) {
-        if (!e.matches(PyExc_Exception)) throw;
-        error = exception_text(e);
-      } catch (const std::exception& e) {
-        error = e.what();
-      } catch (...) {
-        error = "an exception not derived from std::exception";
-      }
-    }
-    if (result && result->stop_reason == StopReason::observer) {
-      ++summary.abandoned;
-      continue;
-    }
-    RunRecord record = job_record(suite, job, *ps.optimizers[job.optimizer], build, place);
-    record.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    if (result) {
-      store_result(record, *result, recorder.trace(), problem);
-      ++summary.completed;
-    } else {
-      record.failed = true;
-      record.error = error;
-      ++summary.failed;
-      summary.failures.push_back(record.id() + ": " + error);
-    }
-    write_run_record(run_file_path(out, p.label, o.label, job.run), record);
-  }
-  return summary;
+  };
+  return run_suite_serially(instances, out, options, hooks);
 }
 
 // Runs `call` (a direct Problem.evaluate from Python); a pending error of a
