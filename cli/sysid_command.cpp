@@ -110,7 +110,7 @@ std::vector<sysid::SubModel> parse_submodel_list(const std::string& text) {
 
 int run_generate(const GenerateOptions& o) {
   namespace fs = std::filesystem;
-  const heli::Model model = o.model_file.empty() ? heli::mettler_r50() : heli::load_model_file(o.model_file);
+  const heli::Model model = heli::load_model_or_default(o.model_file);
   if (o.out_dir.empty()) throw ConfigError("--out: an output directory is required");
   fs::create_directories(o.out_dir);
   const auto records = sysid::generate_flight_records(model, o.generator);

@@ -53,9 +53,9 @@ struct PyDesign {
 };
 
 heli::Model model_from(const py::object& model) {
-  if (model.is_none()) return heli::mettler_r50();
+  if (model.is_none()) return heli::load_model_or_default("");
   if (py::isinstance<py::str>(model) || py::hasattr(model, "__fspath__"))
-    return heli::load_model_file(py::str(py::module_::import("os").attr("fspath")(model)));
+    return heli::load_model_or_default(py::str(py::module_::import("os").attr("fspath")(model)));
   if (py::isinstance<py::dict>(model)) {
     nlohmann::json document = to_json(model, "model");
     if (!document.contains("format")) document["format"] = "optbench-helicopter-model/1";

@@ -230,4 +230,8 @@ void save_model_file(const Model& model, const std::string& path) {
   }
 }
 
+Model load_model_or_default(const std::string& path) {
+  return path.empty() ? mettler_r50() : load_model_file(path);
+}
+
 }  // namespace optbench::heli

@@ -54,6 +54,9 @@ Model mettler_r50();
 Model model_from_json(const nlohmann::json& document, const std::string& origin);
 nlohmann::json model_to_json(const Model& model);
 Model load_model_file(const std::string& path);
+// The model of `path`, or the default model (mettler_r50) when `path` is empty:
+// the one rule every front-end and study uses for an optional model file.
+Model load_model_or_default(const std::string& path);
 void save_model_file(const Model& model, const std::string& path);
 
 }  // namespace optbench::heli

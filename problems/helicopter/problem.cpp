@@ -136,7 +136,7 @@ RegistryEntry<Problem> helicopter_registry_entry() {
       "(Ma, Wu & Ding 2017; problems/helicopter/DEFINITION.md)",
       std::move(specs), [](const Parameters& p) -> std::unique_ptr<Problem> {
         const std::string& path = p.text("model");
-        const Model model = path.empty() ? mettler_r50() : load_model_file(path);
+        const Model model = load_model_or_default(path);
         RobustObjectiveOptions robust;
         robust.noise_weight = p.real("noise_weight");
         robust.min_gain_margin_db = p.real("min_gain_margin_db");

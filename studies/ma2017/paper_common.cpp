@@ -13,10 +13,6 @@
 
 namespace optbench::cli::paper {
 
-heli::Model load_model_or_default(const std::string& path) {
-  return path.empty() ? heli::mettler_r50() : heli::load_model_file(path);
-}
-
 std::array<double, 8> decision_vector(const std::string& field, const std::vector<double>& z) {
   if (z.size() != 8)
     throw ConfigError(field + " needs 8 numbers z1..z8, got " + std::to_string(z.size()));

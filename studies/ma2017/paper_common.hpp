@@ -1,5 +1,5 @@
 #pragma once
-// Shared pieces of `optbench robustness` and `optbench paper`:
+// Shared pieces of `optbench-ma2017 robustness` and `optbench-ma2017 paper`:
 // argument checks and JSON/CSV writers for the robustness results.
 #include <array>
 #include <string>
@@ -15,7 +15,6 @@ namespace optbench::cli::paper {
 // recovery sweep of Fig. 10 (results/paper/README.md says why).
 inline constexpr double default_rho = 1e6;
 
-heli::Model load_model_or_default(const std::string& path);
 std::array<double, 8> decision_vector(const std::string& field, const std::vector<double>& z);
 // The 8 exponents from command-line words: "3 3 3 0 0 0 0 0" (8 words) or
 // "3,3,3,0,0,0,0,0" (one), or a mix; decimal numbers only, as every --x

@@ -1,4 +1,4 @@
-// `optbench robustness`: gain/phase margins at the plant input and a Monte
+// `optbench-ma2017 robustness`: gain/phase margins at the plant input and a Monte
 // Carlo over model uncertainty for one weighting z on one model file, as
 // JSON. The controller is designed on the nominal model; each
 // sample perturbs every model parameter independently (robustness.hpp).
@@ -48,7 +48,7 @@ void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--seed", opts->seed, "seed of the perturbation draws");
   cmd->add_option("--samples-csv", opts->samples_csv, "also write one CSV row per sample here");
   on_chosen(cmd, dispatch, [opts] {
-    const heli::Model model = paper::load_model_or_default(opts->model_file);
+    const heli::Model model = heli::load_model_or_default(opts->model_file);
     const auto z = paper::decision_vector("--x", opts->z);
     paper::check_rho(opts->rho);
     const heli::Design design = heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
