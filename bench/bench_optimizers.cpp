@@ -57,9 +57,9 @@ void BM_optbench_abc(benchmark::State& s) { run_optbench(s, "abc", R"({"colony":
 // The "paper" presets are the settings of the pagmo2 runs below (de rand/1/bin
 // F 0.5 CR 0.9, pso gbest, sga with the paper's GA settings), so each pair
 // does the same work per evaluation.
-void BM_optbench_de(benchmark::State& s) { run_optbench(s, "de", R"({"preset": "paper", "population": 20})"); }
-void BM_optbench_pso(benchmark::State& s) { run_optbench(s, "pso", R"({"preset": "paper", "swarm": 20})"); }
-void BM_optbench_ga(benchmark::State& s) { run_optbench(s, "ga", R"({"preset": "paper", "population": 20})"); }
+void BM_optbench_de(benchmark::State& s) { run_optbench(s, "de", R"({"preset": "ma2017", "population": 20})"); }
+void BM_optbench_pso(benchmark::State& s) { run_optbench(s, "pso", R"({"preset": "ma2017", "swarm": 20})"); }
+void BM_optbench_ga(benchmark::State& s) { run_optbench(s, "ga", R"({"preset": "ma2017", "population": 20})"); }
 BENCHMARK(BM_optbench_abc)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_optbench_de)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_optbench_pso)->Unit(benchmark::kMillisecond)->MinTime(1.0);

@@ -20,7 +20,7 @@ using json = nlohmann::json;
 
 // One parameter's schema from its specs_to_json record (core/parameters.hpp),
 // the same description `optbench list --json` prints: kind -> JSON type,
-// min/max -> minimum/maximum, choices -> enum.
+// min/max -> minimum/maximum, choices (and their retired aliases) -> enum.
 json parameter_schema(const json& spec) {
   const std::string& kind = spec.at("kind").get_ref<const std::string&>();
   json s{{"description", spec.at("description")},
@@ -30,7 +30,12 @@ json parameter_schema(const json& spec) {
     s["minimum"] = spec.at("min");
     s["maximum"] = spec.at("max");
   }
-  if (spec.contains("choices")) s["enum"] = spec.at("choices");
+  if (spec.contains("choices")) {
+    s["enum"] = spec.at("choices");
+    // Retired names are accepted too (core/parameters.hpp ParameterSpec::aliases).
+    if (spec.contains("aliases"))
+      for (const auto& [retired, choice] : spec.at("aliases").items()) s["enum"].push_back(retired);
+  }
   return s;
 }
 

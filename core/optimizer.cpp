@@ -17,6 +17,7 @@ class DefinedOptimizer final : public Optimizer {
                    const nlohmann::json& given)
       : definition_(std::move(definition)),
         parameters_(Parameters::parse(definition_->name, definition_->parameters, given)) {
+    apply_preset();
     if (definition_->configure) definition_->configure(parameters_);
   }
   [[nodiscard]] std::string name() const override { return definition_->name; }
@@ -26,6 +27,20 @@ class DefinedOptimizer final : public Optimizer {
   }
 
  private:
+  // The chosen preset's values, for the parameters not given explicitly.
+  void apply_preset() {
+    if (definition_->presets.empty()) return;
+    const std::string& chosen = parameters_.choice("preset");
+    for (const OptimizerPreset& preset : definition_->presets) {
+      if (preset.name != chosen) continue;
+      const nlohmann::json values = nlohmann::json::parse(preset.values_json);
+      const Parameters parsed = Parameters::parse(
+          definition_->name + " preset '" + preset.name + "'", definition_->parameters, values);
+      for (const auto& item : values.items())
+        if (!parameters_.given(item.key())) parameters_.take(item.key(), parsed);
+    }
+  }
+
   std::shared_ptr<const OptimizerDefinition> definition_;
   Parameters parameters_;
 };
@@ -35,6 +50,19 @@ class DefinedOptimizer final : public Optimizer {
 RegistryEntry<Optimizer> optimizer_entry(OptimizerDefinition definition) {
   if (!definition.run)
     throw ConfigError("optimizer '" + definition.name + "' has no run function");
+  // Every preset names a choice of "preset" and holds valid values: checked
+  // once here, so a wrong preset fails when the registry is built.
+  for (const OptimizerPreset& preset : definition.presets) {
+    const std::string owner = definition.name + " preset '" + preset.name + "'";
+    nlohmann::json values;
+    try {
+      values = nlohmann::json::parse(preset.values_json);
+    } catch (const nlohmann::json::exception& e) {
+      throw ConfigError(owner + ": values are not JSON: " + e.what());
+    }
+    (void)Parameters::parse(owner, definition.parameters, values);
+    (void)Parameters::parse(owner, definition.parameters, {{"preset", preset.name}});
+  }
   auto shared = std::make_shared<const OptimizerDefinition>(std::move(definition));
   return {shared->name, shared->summary, shared->parameters,
           [shared](const nlohmann::json& given) -> std::unique_ptr<Optimizer> {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -40,6 +41,11 @@ class Optimizer {
 //                             {ParameterSpec::integer("population", 20, 4, 100000, "...")},
 //                             configure, run});
 //   }
+struct OptimizerPreset {
+  std::string name;         // one of the "preset" parameter's choices
+  std::string values_json;  // a JSON object of parameter values, e.g. R"({"F": 0.5})"
+};
+
 struct OptimizerDefinition {
   std::string name;
   std::string summary;  // one line, with the source it follows
@@ -49,6 +55,11 @@ struct OptimizerDefinition {
   std::function<void(Parameters& params)> configure;
   // Evolves until evaluator.should_stop(). All randomness comes from `rng`.
   std::function<void(const Parameters& params, Evaluator& evaluator, Rng& rng)> run;
+  // Named settings, declared as data: the values a preset gives the
+  // parameters the user did not set, applied before `configure`. The
+  // optimiser selects one with its choice parameter "preset"; a preset's
+  // values are validated against `parameters` when the entry is made.
+  std::vector<OptimizerPreset> presets = {};
 };
 
 [[nodiscard]] RegistryEntry<Optimizer> optimizer_entry(OptimizerDefinition definition);

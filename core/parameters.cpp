@@ -27,6 +27,11 @@ ParameterSpec ParameterSpec::text(std::string name, std::string def, std::string
   return {std::move(name), Kind::text, 0.0, 0.0, 0.0, {std::move(def)}, std::move(what)};
 }
 
+ParameterSpec ParameterSpec::alias(std::string retired, std::string choice) && {
+  aliases.emplace_back(std::move(retired), std::move(choice));
+  return std::move(*this);
+}
+
 double Parameters::real(const std::string& name) const { return numbers_.at(name); }
 long Parameters::integer(const std::string& name) const {
   return static_cast<long>(numbers_.at(name));
@@ -44,6 +49,12 @@ void Parameters::set_integer(const std::string& name, long value) {
 }
 void Parameters::set_choice(const std::string& name, const std::string& value) {
   choices_.at(name) = value;
+}
+void Parameters::take(const std::string& name, const Parameters& other) {
+  if (const auto it = other.numbers_.find(name); it != other.numbers_.end())
+    numbers_.at(name) = it->second;
+  else
+    choices_.at(name) = other.choices_.at(name);
 }
 
 nlohmann::json Parameters::to_json() const {
@@ -113,6 +124,8 @@ Parameters Parameters::parse(const std::string& owner, const std::vector<Paramet
         if (!v.is_string())
           throw ConfigError(field + " must be a string, got " + v.dump());
         value = v.get<std::string>();
+        for (const auto& [retired, choice] : s.aliases)
+          if (value == retired) value = choice;
         bool ok = false;
         for (const auto& c : s.choices) ok = ok || c == value;
         if (!ok) {
@@ -159,7 +172,10 @@ std::string describe(const std::vector<ParameterSpec>& specs) {
       case ParameterSpec::Kind::choice: {
         os << "(one of";
         for (const auto& c : s.choices) os << " " << c;
-        os << "; default " << s.choices.front() << ")";
+        os << "; default " << s.choices.front();
+        for (const auto& [retired, choice] : s.aliases)
+          os << "; '" << retired << "' means " << choice;
+        os << ")";
         break;
       }
     }
@@ -193,6 +209,10 @@ nlohmann::json specs_to_json(const std::vector<ParameterSpec>& specs) {
         j["kind"] = "choice";
         j["choices"] = s.choices;
         j["default"] = s.choices.front();
+        if (!s.aliases.empty()) {
+          j["aliases"] = nlohmann::json::object();
+          for (const auto& [retired, choice] : s.aliases) j["aliases"][retired] = choice;
+        }
         break;
     }
     out.push_back(j);

@@ -4,6 +4,7 @@
 // JSON validation, `optbench list` and the record written into result files.
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -19,12 +20,17 @@ struct ParameterSpec {
   double max_value = 0.0;          // inclusive
   std::vector<std::string> choices;  // choice: the first is the default; text: {default}
   std::string description;
+  // choice: retired names still accepted, each standing for one of `choices`
+  // (old suite files keep working; the record names the choice).
+  std::vector<std::pair<std::string, std::string>> aliases = {};
 
   static ParameterSpec integer(std::string name, long def, long lo, long hi, std::string what);
   static ParameterSpec real(std::string name, double def, double lo, double hi, std::string what);
   static ParameterSpec choice(std::string name, std::vector<std::string> options, std::string what);
   // Free text (e.g. a file path); `def` may be empty.
   static ParameterSpec text(std::string name, std::string def, std::string what);
+  // This choice, also accepting `retired` as a name of `choice`.
+  ParameterSpec alias(std::string retired, std::string choice) &&;
 };
 
 // Values after validation: every declared parameter has a value; `given`
@@ -41,6 +47,8 @@ class Parameters {
   void set_integer(const std::string& name, long value);
   // `value` must be one of the declared choices (presets pass literals).
   void set_choice(const std::string& name, const std::string& value);
+  // Takes the value of `name` from `other` (parsed from the same specs).
+  void take(const std::string& name, const Parameters& other);
 
   // Every value, typed as declared (integers as JSON integers): the record
   // written into result files and returned by Optimizer::parameters().

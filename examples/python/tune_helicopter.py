@@ -27,7 +27,7 @@ def main():
     parser.add_argument("--out", default="helicopter_steps.png")
     args = parser.parse_args()
 
-    params = {"preset": "paper"} if args.optimizer == "abc" else None
+    params = {"preset": "ma2017"} if args.optimizer == "abc" else None
 
     def progress(iteration, evaluations, best):
         if iteration % 20 == 0:

@@ -15,10 +15,6 @@ namespace {
 namespace abc {
 
 void configure(Parameters& params) {
-  // Preset defaults for what was not given explicitly.
-  const bool paper = params.choice("preset") == "paper";
-  if (!params.given("colony")) params.set_integer("colony", paper ? 20 : 40);
-  if (!params.given("limit")) params.set_integer("limit", paper ? 5 : 0);
   const long colony = params.integer("colony");
   if (colony % 2 != 0)
     throw ConfigError("abc.colony = " + std::to_string(colony) +
@@ -122,14 +118,17 @@ RegistryEntry<Optimizer> abc_optimizer_entry() {
     {"abc",
       "Artificial Bee Colony (Karaboga 2005; Karaboga & Basturk 2007)",
       {
-        ParameterSpec::choice("preset", {"karaboga", "paper"},
-                              "karaboga: colony 40, limit SN*D; paper: colony 20, limit 5"),
+        ParameterSpec::choice("preset", {"karaboga", "ma2017"},
+                              "karaboga: colony 40, limit SN*D; ma2017: colony 20, limit 5 (Ma, "
+                              "Wu & Ding 2017)")
+            .alias("paper", "ma2017"),
         ParameterSpec::integer("colony", 40, 4, 100000,
                                "employed + onlooker bees (even); food sources SN = colony/2"),
         ParameterSpec::integer("limit", 0, 0, 100000000,
                                "failed trials before a source is abandoned; 0 means SN*D"),
       },
-      abc::configure, abc::run});
+      abc::configure, abc::run,
+      {{"karaboga", R"({"colony": 40, "limit": 0})"}, {"ma2017", R"({"colony": 20, "limit": 5})"}}});
 }
 
 }  // namespace optbench

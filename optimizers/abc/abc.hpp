@@ -22,7 +22,7 @@
 // Greedy selection compares objective values, which orders candidates exactly
 // as the fitness does but without its rounding near f = 0.
 //
-// Defaults (preset "karaboga"): colony 40, limit = SN * D. Preset "paper"
+// Defaults (preset "karaboga"): colony 40, limit = SN * D. Preset "ma2017"
 // (Ma, Wu & Ding 2017): colony 20, limit 5. Explicit values override presets.
 #include "optbench/core/optimizer.hpp"
 

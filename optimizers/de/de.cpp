@@ -16,12 +16,6 @@ namespace {
 namespace de {
 
 void configure(Parameters& params) {
-  if (params.choice("preset") == "paper") {
-    if (!params.given("strategy")) params.set_choice("strategy", "rand1bin");
-    if (!params.given("F")) params.set_real("F", 0.5);
-    if (!params.given("CR")) params.set_real("CR", 0.9);
-    if (!params.given("population")) params.set_integer("population", 0);
-  }
   require_population(params, "de", 5, "rand/1 needs at least 5 vectors (or 0 for 10 * D)");
 }
 
@@ -104,10 +98,11 @@ RegistryEntry<Optimizer> de_optimizer_entry() {
       "Differential Evolution rand/1/exp, rand/1/bin, best/1/bin, "
       "current-to-pbest/1/bin (Storn & Price 1997)",
       {
-        ParameterSpec::choice("preset", {"default", "paper"},
-                              "default: rand1exp, F 0.8, CR 0.9, NP 20; paper: rand1bin, F 0.5, "
-                              "CR 0.9, NP 10 D (the settings the paper study has used); given "
-                              "fields win"),
+        ParameterSpec::choice("preset", {"default", "ma2017"},
+                              "default: rand1exp, F 0.8, CR 0.9, NP 20; ma2017: rand1bin, F 0.5, "
+                              "CR 0.9, NP 10 D (Storn & Price 1997's classic setting, the DE of "
+                              "the ma2017 study); given fields win")
+            .alias("paper", "ma2017"),
         ParameterSpec::choice("strategy", {"rand1exp", "rand1bin", "best1bin", "currenttopbest1bin"},
                               "mutation base vector and crossover"),
         ParameterSpec::integer("population", 20, 0, 100000,
@@ -117,7 +112,8 @@ RegistryEntry<Optimizer> de_optimizer_entry() {
         ParameterSpec::real("p", 0.05, 0.0, 1.0,
                             "currenttopbest1bin: pbest among the best max(1, round(p * NP))"),
       },
-      de::configure, de::run});
+      de::configure, de::run,
+      {{"ma2017", R"({"strategy": "rand1bin", "F": 0.5, "CR": 0.9, "population": 0})"}}});
 }
 
 }  // namespace optbench

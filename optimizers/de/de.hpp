@@ -25,7 +25,7 @@
 //
 // Defaults: rand1exp, F = 0.8, CR = 0.9 (the defaults of pagmo2's `de`, after
 // Storn & Price's DE1) and NP = 20 (see below). Why not rand/1/bin, F = 0.5, CR = 0.9,
-// NP = 10 D (the "paper" preset, the earlier defaults): at NP = 20 < D = 30
+// NP = 10 D (the "ma2017" preset, the earlier defaults): at NP = 20 < D = 30
 // binomial crossover with CR = 0.9 takes ~90 % of every trial from the
 // mutant, which lies in the affine hull of the population (dimension <= 19),
 // and with F = 0.5 the population collapses before crossover restores the

@@ -16,15 +16,6 @@ namespace {
 namespace ga {
 
 void configure(Parameters& params) {
-  if (params.choice("preset") == "paper") {
-    if (!params.given("population")) params.set_integer("population", 20);
-    if (!params.given("crossover")) params.set_real("crossover", 0.8);
-    if (!params.given("mutation")) params.set_real("mutation", 0.2);
-    if (!params.given("eta_c")) params.set_real("eta_c", 15.0);
-    if (!params.given("eta_m")) params.set_real("eta_m", 20.0);
-    if (!params.given("elites")) params.set_integer("elites", 1);
-    if (!params.given("tournament")) params.set_integer("tournament", 2);
-  }
   const long population = params.integer("population");
   const long elites = params.integer("elites");
   const long tournament = params.integer("tournament");
@@ -145,10 +136,12 @@ RegistryEntry<Optimizer> ga_optimizer_entry() {
       "Real-coded GA: tournament, SBX, polynomial mutation, elitism (Deb & "
       "Agrawal 1995)",
       {
-        ParameterSpec::choice("preset", {"default", "paper"},
-                              "default: crossover 0.9, mutation 1/D, eta_c 20 (Deb 2001); paper: "
+        ParameterSpec::choice("preset", {"default", "ma2017"},
+                              "default: crossover 0.9, mutation 1/D, eta_c 20 (Deb 2001); ma2017: "
                               "population 20, crossover 0.8, mutation 0.2, eta_c 15, eta_m 20, "
-                              "elites 1, tournament 2 (the paper's GA); given fields win"),
+                              "elites 1, tournament 2 (the GA of Ma, Wu & Ding 2017); given "
+                              "fields win")
+            .alias("paper", "ma2017"),
         ParameterSpec::integer("population", 20, 4, 100000, "individuals per generation"),
         ParameterSpec::real("crossover", 0.9, 0.0, 1.0, "probability that a pair undergoes SBX"),
         ParameterSpec::real("mutation", -1.0, -1.0, 1.0,
@@ -158,7 +151,9 @@ RegistryEntry<Optimizer> ga_optimizer_entry() {
         ParameterSpec::integer("elites", 1, 0, 100000, "best individuals copied unchanged"),
         ParameterSpec::integer("tournament", 2, 1, 100000, "tournament size"),
       },
-      ga::configure, ga::run});
+      ga::configure, ga::run,
+      {{"ma2017", R"({"population": 20, "crossover": 0.8, "mutation": 0.2, "eta_c": 15.0,
+                      "eta_m": 20.0, "elites": 1, "tournament": 2})"}}});
 }
 
 }  // namespace optbench

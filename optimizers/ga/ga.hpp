@@ -20,7 +20,7 @@
 // ("Multi-Objective Optimization using Evolutionary Algorithms", Wiley 2001,
 // and NSGA-II, Deb, Pratap, Agarwal & Meyarivan, IEEE TEC 6(2), 2002: p_c =
 // 0.9, p_m = 1/n, eta_c = eta_m = 20).
-// Preset "paper": the paper's GA (Ma, Wu & Ding 2017): population 20,
+// Preset "ma2017": the paper's GA (Ma, Wu & Ding 2017): population 20,
 // crossover 0.8, mutation 0.2 per gene, eta_c 15, eta_m 20, 1 elite,
 // tournament 2 (the defaults before they changed).
 // Why the change: with mutation 0.2 a 30-D child gets 6 genes moved by

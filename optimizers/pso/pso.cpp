@@ -14,11 +14,6 @@ namespace {
 // are compiled in the same unity batch).
 namespace pso {
 
-void configure(Parameters& params) {
-  if (params.choice("preset") == "paper" && !params.given("topology"))
-    params.set_choice("topology", "gbest");
-}
-
 void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const Bounds& bounds = evaluator.bounds();
   const Eigen::Index d = bounds.dimension();
@@ -110,9 +105,10 @@ RegistryEntry<Optimizer> pso_optimizer_entry() {
       "PSO with constriction, lbest ring or gbest topology (Clerc & Kennedy "
       "2002)",
       {
-        ParameterSpec::choice("preset", {"default", "paper"},
-                              "default: ring topology (lbest); paper: global best (what the paper "
-                              "study has always used); given fields win"),
+        ParameterSpec::choice("preset", {"default", "ma2017"},
+                              "default: ring topology (lbest); ma2017: global best (the PSO of "
+                              "the ma2017 study); given fields win")
+            .alias("paper", "ma2017"),
         ParameterSpec::choice("topology", {"ring", "gbest"},
                               "ring: best of the `neighbours` particles on each side (lbest-k); "
                               "gbest: best of the swarm"),
@@ -123,7 +119,7 @@ RegistryEntry<Optimizer> pso_optimizer_entry() {
         ParameterSpec::real("c2", 1.49618, 0.0, 10.0, "social acceleration"),
         ParameterSpec::real("vmax", 0.5, 1e-6, 10.0, "velocity clamp as a fraction of the box width"),
       },
-      pso::configure, pso::run});
+      {}, pso::run, {{"ma2017", R"({"topology": "gbest"})"}}});
 }
 
 }  // namespace optbench

@@ -24,7 +24,7 @@
 // trade speed for resistance to premature convergence (Kennedy & Mendes,
 // "Population structure and particle swarm performance", CEC 2002).
 // "gbest": the best of the whole swarm. Default swarm size 20.
-// Preset "paper": gbest (the topology before this default changed, which the
+// Preset "ma2017": gbest (the topology before this default changed, which the
 // paper study keeps using). Measured on Rastrigin-30, 200,000 evaluations,
 // swarm 20, 7 seeds, medians: gbest 64.7; ring k = 1 with itself 59.7; ring
 // k = 2 without itself 48.8; pagmo2 2.18 `pso` defaults (asynchronous lbest,

@@ -26,7 +26,7 @@ CASES = [
     ("ga", "rosenbrock", {"dimension": 4}, 2500, 11, None),
     ("de", "ackley", {"dimension": 6}, 3000, 3, None),
     ("pso", "griewank", {"dimension": 3}, 2000, 12345678901234567890, None),
-    ("abc", "helicopter", {}, 400, 5, {"preset": "paper"}),
+    ("abc", "helicopter", {}, 400, 5, {"preset": "ma2017"}),
 ]
 
 

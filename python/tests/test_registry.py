@@ -40,7 +40,7 @@ def test_problem_by_name():
 
 
 def test_optimizer_by_name_records_effective_parameters():
-    o = optbench.optimizer("abc", {"preset": "paper"})
+    o = optbench.optimizer("abc", {"preset": "ma2017"})
     assert o.name == "abc"
     assert isinstance(o.parameters, dict) and "colony" in o.parameters
 

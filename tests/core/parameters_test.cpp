@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/optimizer.hpp"
 #include "optbench/core/parameters.hpp"
 #include "optbench/optimizers/registry.hpp"
 #include "optbench/problems/registry.hpp"
@@ -70,14 +71,45 @@ TEST(Registries, OptimiserSpecificChecks) {
 }
 
 TEST(Registries, AbcPresetsFollowTheirSources) {
-  const auto paper = optimizer_registry().make("abc", {{"preset", "paper"}});
+  const auto paper = optimizer_registry().make("abc", {{"preset", "ma2017"}});
   EXPECT_EQ(paper->parameters().at("colony"), 20);
   EXPECT_EQ(paper->parameters().at("limit"), 5);
+  EXPECT_EQ(paper->parameters().at("preset"), "ma2017");
   const auto karaboga = optimizer_registry().make("abc", nlohmann::json::object());
   EXPECT_EQ(karaboga->parameters().at("colony"), 40);
   EXPECT_EQ(karaboga->parameters().at("limit"), 0);  // 0 = SN * D
-  const auto mixed = optimizer_registry().make("abc", {{"preset", "paper"}, {"limit", 9}});
+  const auto mixed = optimizer_registry().make("abc", {{"preset", "ma2017"}, {"limit", 9}});
   EXPECT_EQ(mixed->parameters().at("limit"), 9);
+}
+
+// The study's presets were called "paper" before they were named after the
+// study: old suite files still give the same optimiser, recorded under the
+// new name.
+TEST(Registries, RetiredPresetNamesStandForTheirSuccessor) {
+  for (const char* name : {"abc", "de", "ga", "pso"}) {
+    const auto old_name = optimizer_registry().make(name, {{"preset", "paper"}});
+    const auto new_name = optimizer_registry().make(name, {{"preset", "ma2017"}});
+    EXPECT_EQ(old_name->parameters(), new_name->parameters()) << name;
+    EXPECT_EQ(old_name->parameters().at("preset"), "ma2017") << name;
+  }
+  EXPECT_THROW((void)optimizer_registry().make("de", {{"preset", "papers"}}), ConfigError);
+}
+
+// A preset is data: its values are validated against the parameters when
+// the entry is made, and fill only what the user did not give.
+TEST(Registries, PresetsAreValidatedDataAndGivenValuesWin) {
+  const auto bad = [](const char* values) {
+    return OptimizerDefinition{"t", "test", {ParameterSpec::choice("preset", {"none", "p"}, "x"),
+                                             ParameterSpec::real("a", 1.0, 0.0, 2.0, "a")},
+                               {}, [](const Parameters&, Evaluator&, Rng&) {}, {{"p", values}}};
+  };
+  EXPECT_THROW((void)optimizer_entry(bad(R"({"a": 5})")), ConfigError);
+  EXPECT_THROW((void)optimizer_entry(bad(R"({"b": 1})")), ConfigError);
+  EXPECT_THROW((void)optimizer_entry(bad("{")), ConfigError);
+  const auto entry = optimizer_entry(bad(R"({"a": 0.5})"));
+  EXPECT_EQ(entry.make({{"preset", "p"}})->parameters().at("a"), 0.5);
+  EXPECT_EQ(entry.make({{"preset", "p"}, {"a", 1.5}})->parameters().at("a"), 1.5);
+  EXPECT_EQ(entry.make(nlohmann::json::object())->parameters().at("a"), 1.0);
 }
 
 }  // namespace optbench

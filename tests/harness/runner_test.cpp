@@ -36,7 +36,7 @@ Suite small_suite(int runs = 3) {
     "targets": [10.0, 0.1],
     "problems": [{"label": "sphere-4", "name": "sphere", "options": {"dimension": 4}},
                  {"label": "rastrigin-3", "name": "rastrigin", "options": {"dimension": 3}}],
-    "optimizers": [{"label": "abc", "name": "abc", "parameters": {"preset": "paper"}},
+    "optimizers": [{"label": "abc", "name": "abc", "parameters": {"preset": "ma2017"}},
                    {"label": "ga", "name": "ga"},
                    {"label": "de-best", "name": "de", "parameters": {"strategy": "best1bin", "population": 12}}]
   })");

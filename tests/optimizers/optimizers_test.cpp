@@ -57,7 +57,7 @@ TEST(Convergence, SolvesSphere10OnEverySeed) {
 // to 1e-8 (worst of these seeds at this budget: 0.015).
 TEST(Convergence, GaReachesItsDocumentedThresholdOnSphere10) {
   for (auto seed : kSeeds)
-    EXPECT_LT(best_after("ga", {{"preset", "paper"}}, "sphere", 10, 50000, seed), 0.1);
+    EXPECT_LT(best_after("ga", {{"preset", "ma2017"}}, "sphere", 10, 50000, seed), 0.1);
 }
 
 TEST(Convergence, AbcSolvesRastrigin10OnMostSeeds) {
