@@ -1,9 +1,14 @@
 # Layer 5: the `optbench` command line. One file per sub-command, each
 # registering itself (commands.hpp); main.cpp adds whatever is registered.
+#
+# optbench_cli_main is what every optbench executable shares: main(), the
+# command registry and the data directory. An executable is this plus the
+# command files it links (a study builds its own, studies/ma2017).
+add_library(optbench_cli_main OBJECT main.cpp commands.cpp data_directory.cpp)
+target_link_libraries(optbench_cli_main PUBLIC optbench_harness CLI11::CLI11
+  PRIVATE optbench_warnings)
+
 add_executable(optbench
-  main.cpp
-  commands.cpp
-  data_directory.cpp
   list_command.cpp
   optimize_command.cpp
   evaluate_command.cpp
@@ -12,7 +17,7 @@ add_executable(optbench
   status_command.cpp
   report_command.cpp
   schema_command.cpp)
-target_link_libraries(optbench PRIVATE optbench_harness optbench_ma2017_commands CLI11::CLI11
+target_link_libraries(optbench PRIVATE optbench_cli_main optbench_harness CLI11::CLI11
   optbench_warnings)
 if(TARGET optbench_harness_mpi)
   target_link_libraries(optbench PRIVATE optbench_harness_mpi)

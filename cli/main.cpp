@@ -1,4 +1,7 @@
-// optbench: benchmark optimisation algorithms in parallel.
+// optbench: benchmark optimisation algorithms in parallel. The main() of every
+// optbench executable: it adds the commands linked into it (commands.hpp) and
+// names itself after its file (optbench, or a study's optbench-ma2017).
+#include <filesystem>
 #include <iostream>
 #include <functional>
 #include <string>
@@ -12,8 +15,11 @@
 #include "optbench/harness/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"optbench " + optbench::version_string() +
-               ": benchmark optimisation algorithms in parallel"};
+  const std::string program =
+      argc > 0 && argv[0][0] != '\0' ? std::filesystem::path(argv[0]).filename().string() : "optbench";
+  CLI::App app{program + " " + optbench::version_string() +
+                   ": benchmark optimisation algorithms in parallel",
+               program};
   app.require_subcommand(1);
   // Every option's default is shown in --help.
   app.option_defaults()->always_capture_default();
@@ -38,7 +44,7 @@ int main(int argc, char** argv) {
       is_known = is_known || (argc > 1 && sub->get_name() == argv[1]);
     }
     if (argc > 1 && argv[1][0] != '-' && !is_known) {
-      std::cerr << "optbench: error: unknown sub-command '" << argv[1] << "' (known: " << known
+      std::cerr << program << ": error: unknown sub-command '" << argv[1] << "' (known: " << known
                 << ")\nRun with --help for more information.\n";
       return 2;
     }
@@ -49,10 +55,10 @@ int main(int argc, char** argv) {
     for (const auto& plugin : plugins) (void)optbench::load_plugin(plugin, "--plugin");
     return dispatch.action ? dispatch.action() : 0;
   } catch (const optbench::ConfigError& e) {
-    std::cerr << "optbench: error: " << e.what() << "\n";
+    std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "optbench: failed: " << e.what() << "\n";
+    std::cerr << program << ": failed: " << e.what() << "\n";
     return 1;
   }
 }

@@ -9,12 +9,10 @@ add_library(optbench_ma2017 STATIC
 target_link_libraries(optbench_ma2017 PUBLIC optbench_helicopter optbench_harness TBB::tbb
   PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
 
-# The study's sub-commands, compiled as sources of `optbench` (an interface
-# library's sources become the linking target's), so that their
-# self-registration is kept and they share the executable's unity batch: the
-# CLI11 templates every command instantiates are compiled once
-# (results/build.md).
-add_library(optbench_ma2017_commands INTERFACE)
-target_sources(optbench_ma2017_commands INTERFACE
-  ${CMAKE_CURRENT_SOURCE_DIR}/paper_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/robustness_command.cpp)
-target_link_libraries(optbench_ma2017_commands INTERFACE optbench_ma2017 CLI11::CLI11)
+# The study's sub-commands (`paper`, `robustness`) are an executable of its
+# own, optbench-ma2017, built on the command-line framework every optbench
+# executable shares (cli/): the main `optbench` links nothing of the study.
+add_executable(optbench-ma2017 paper_command.cpp robustness_command.cpp)
+target_link_libraries(optbench-ma2017 PRIVATE optbench_cli_main optbench_ma2017 CLI11::CLI11
+  optbench_warnings)
+set_target_properties(optbench-ma2017 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

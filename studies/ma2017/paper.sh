@@ -6,7 +6,8 @@
 #   bash studies/ma2017/paper.sh --quick    # smoke test: 4 runs, 100 samples (not for the README)
 #
 # Environment: OPTBENCH_BUILD (build folder, default ./build-paper), OPTBENCH_BIN
-# (use this optbench binary instead of building one),
+# (use this optbench binary instead of building one; the study's executable
+# optbench-ma2017 is taken from beside it),
 # PAPER_WORK (scratch folder for the raw run files, default build-paper/work inside the repository, git-ignored;
 # not committed),
 # JOBS (build parallelism, default 2).
@@ -23,9 +24,10 @@ if [[ -n "${OPTBENCH_BIN:-}" ]]; then
   OPTBENCH=$OPTBENCH_BIN  # an already built optbench (skips the build)
 else
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD" -j"${JOBS:-2}" --target optbench >/dev/null
+  cmake --build "$BUILD" -j"${JOBS:-2}" --target optbench optbench-ma2017 >/dev/null
   OPTBENCH=$BUILD/bin/optbench
 fi
+STUDY=$(dirname "$OPTBENCH")/optbench-ma2017
 
 mkdir -p "$WORK" "$OUT/data"
 SUITE=$ROOT/studies/ma2017/suites/paper-fig8.json
@@ -43,7 +45,7 @@ fi
 echo "== Fig. 8: $(basename "$SUITE")"
 rm -rf "$WORK/fig8"
 time "$OPTBENCH" run "$SUITE" --out "$WORK/fig8" --quiet
-"$OPTBENCH" paper convergence --runs "$WORK/fig8" --out "$OUT/data"
+"$STUDY" paper convergence --runs "$WORK/fig8" --out "$OUT/data"
 
 # The tuned controller is the best weighting any run found; the baseline is
 # the "sensible" hand weighting of problems/helicopter/DEFINITION.md section 5,
@@ -53,12 +55,12 @@ BASELINE="3 3 3 0 0 0 0 0"
 echo "best z = $BEST"
 
 echo "== Figs. 9-13"
-"$OPTBENCH" paper figures --best $BEST --baseline $BASELINE --seed 1 --out "$OUT/data"
+"$STUDY" paper figures --best $BEST --baseline $BASELINE --seed 1 --out "$OUT/data"
 
 echo "== robustness (margins, Monte Carlo of $SAMPLES models, +-20 %)"
 for design in best baseline; do
   z=$BEST; [[ $design == baseline ]] && z=$BASELINE
-  "$OPTBENCH" robustness --x $z --samples $SAMPLES --spread 0.2 --seed 1 \
+  "$STUDY" robustness --x $z --samples $SAMPLES --spread 0.2 --seed 1 \
     --samples-csv "$OUT/data/mc_$design.csv" > "$OUT/data/robustness_$design.json"
 done
 

@@ -1,8 +1,8 @@
-// `optbench paper`: the data behind results/paper/, in plain CSV.
-//   optbench paper figures --best z1..z8 --baseline z1..z8 --out DIR
+// `optbench-ma2017 paper`: the data behind results/paper/, in plain CSV.
+//   optbench-ma2017 paper figures --best z1..z8 --baseline z1..z8 --out DIR
 //       Fig. 9 step responses and their metrics, Fig. 10 loop transfer
 //       recovery sweep, margins, Figs. 11-13 simulated flight test.
-//   optbench paper convergence --runs RESULTS_DIR --out DIR
+//   optbench-ma2017 paper convergence --runs RESULTS_DIR --out DIR
 //       Fig. 8: best-so-far per evaluation and per iteration (quartiles over
 //       runs), final values, Mann-Whitney U + A12 + Holm at several budgets.
 #include <algorithm>
@@ -378,7 +378,7 @@ void add_paper_command(CLI::App& app, Dispatch& dispatch) {
   figures->add_option("--seed", fo->seed, "seed of the flight test's noise and gusts");
   figures->add_option("--out", fo->out, "output folder");
   on_chosen(figures, dispatch, [fo] {
-    const heli::Model model = paper::load_model_or_default(fo->model_file);
+    const heli::Model model = heli::load_model_or_default(fo->model_file);
     paper::check_rho(fo->rho);
     std::map<std::string, Design> designs;
     designs["best"] = heli::design_lqg(

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Figures and README of results/paper from the CSV/JSON files that
-`optbench paper ...` and `optbench robustness` wrote. Run by studies/ma2017/paper.sh:
+`optbench-ma2017 paper ...` and `optbench-ma2017 robustness` wrote. Run by studies/ma2017/paper.sh:
 
     /usr/bin/python3 studies/ma2017/plot_paper.py RESULTS_DIR
 
@@ -404,7 +404,7 @@ def readme(gaps, js, tilt):
             (f". The tuned design needs ρ = {tuned_3db:g} for the same 3 dB" if tuned_3db else
              ". The tuned design does not reach 3 dB in the sweep") +
             "; we kept one ρ for both so that the comparison changes only the weights")
-    w(f"\nChosen ρ = {rho:g} (`optbench paper figures --rho`, default of `optbench robustness`): gap "
+    w(f"\nChosen ρ = {rho:g} (`optbench-ma2017 paper figures --rho`, default of `optbench-ma2017 robustness`): gap "
       f"{fmt(chosen['gap_db'], 3)} dB overall and {fmt(chosen['gap_low_db'], 3)} dB below 1 rad/s for the "
       f"tuned design. The rule: {rule}. Larger ρ keeps closing the low-frequency gap (table), but it "
       "widens the Kalman filter's bandwidth, so more attitude-sensor noise reaches the rotor inputs "
@@ -520,7 +520,7 @@ def readme(gaps, js, tilt):
               f"{fmt(q.get('median', float('nan')), 5)} | {fmt(q.get('q1', float('nan')), 5)} | "
               f"{fmt(q.get('q3', float('nan')), 5)} | {fmt(q.get('p95', float('nan')), 5)} | "
               f"{fmt(q.get('max', float('nan')), 5)} |")
-    w("\nThe Monte Carlo is a reusable command for any model file: `optbench robustness --model FILE --x "
+    w("\nThe Monte Carlo is a reusable command for any model file: `optbench-ma2017 robustness --model FILE --x "
       "z1 .. z8 [--rho R --samples N --spread 0.2 --seed S --samples-csv FILE]` (JSON on stdout).\n")
     w("## Files\n")
     w("- `data/fig8_*.csv`: per-iteration and per-evaluation quartiles, final values, tests, best weighting "

@@ -1,7 +1,8 @@
 # The optbench executable end to end: usage errors and bad inputs exit 2 with
 # a message naming the option (runs the real binary).
 add_test(NAME cli_usage_errors
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_errors.sh $<TARGET_FILE:optbench>)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_errors.sh $<TARGET_FILE:optbench>
+    $<TARGET_FILE:optbench-ma2017>)
 
 # `optbench schema`: a JSON Schema that accepts suites/*.json and rejects bad parameters.
 find_package(Python3 COMPONENTS Interpreter)

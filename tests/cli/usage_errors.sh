@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs the real optbench executable with bad arguments and inputs: each must
 # exit 2 (usage/config error) within seconds, with stderr naming the option.
-# Usage: usage_errors.sh PATH/TO/optbench
+# Usage: usage_errors.sh PATH/TO/optbench [PATH/TO/optbench-ma2017]
+# (the study's executable; default: beside optbench).
 set -u
 bin="$1"
+study="${2:-$(dirname "$1")/optbench-ma2017}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -21,6 +23,13 @@ expect() {
   else
     echo "ok: exit $got, stderr has: ${needle:0:40}"
   fi
+}
+# study_expect STATUS NEEDLE ARGS...: the same for the study's executable.
+study_expect() {
+  local main_bin="$bin"
+  bin="$study"
+  expect "$@"
+  bin="$main_bin"
 }
 
 expect 2 "unknown sub-command 'nosuch'" nosuch
@@ -51,16 +60,16 @@ expect 2 "nested deeper" evaluate --problem lqi-tuning --problem-options "{\"pla
 expect 2 "larger than the limit" evaluate --problem lqi-tuning --problem-options '{"plant": "/dev/zero"}' --x 1,1
 expect 2 "--seed" sysid identify --seed -1 --records "$work" --out "$work/m.json"
 expect 2 "--seed" sysid generate --seed 18446744073709551616 --out "$work/g"
-expect 2 "--x" robustness --x 0x3 3 3 0 0 0 0 0 --samples 2
-expect 2 "--x" robustness --x 3,3,3,0,0,0,0,inf --samples 2
-expect 2 "--x" robustness --x 3,,3,0,0,0,0,0 --samples 2
-expect 2 "--best" paper figures --best 0x3 3 3 0 0 0 0 0 --baseline 3 3 3 0 0 0 0 0 --out "$work/pf"
+study_expect 2 "--x" robustness --x 0x3 3 3 0 0 0 0 0 --samples 2
+study_expect 2 "--x" robustness --x 3,3,3,0,0,0,0,inf --samples 2
+study_expect 2 "--x" robustness --x 3,,3,0,0,0,0,0 --samples 2
+study_expect 2 "--best" paper figures --best 0x3 3 3 0 0 0 0 0 --baseline 3 3 3 0 0 0 0 0 --out "$work/pf"
 mkdir -p "$work/rec"
 expect 2 "--out" sysid identify --records "$work/rec" --out /nonexistent/x.json
 
 # robustness --x: 8 words or one comma list, the same design.
-"$bin" robustness --x 3 3 3 0 0 0 0 0 --samples 3 >"$work/rob1.json" 2>"$work/rob1.err" &&
-  "$bin" robustness --x 3,3,3,0,0,0,0,0 --samples 3 >"$work/rob2.json" 2>>"$work/rob1.err" &&
+"$study" robustness --x 3 3 3 0 0 0 0 0 --samples 3 >"$work/rob1.json" 2>"$work/rob1.err" &&
+  "$study" robustness --x 3,3,3,0,0,0,0,0 --samples 3 >"$work/rob2.json" 2>>"$work/rob1.err" &&
   python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a["z"]==[3,3,3,0,0,0,0,0]; assert a["margins"]==b["margins"]' "$work/rob1.json" "$work/rob2.json" ||
   { echo "FAIL: robustness --x words vs comma list: $(head -c 300 "$work/rob1.err")"; failures=$((failures + 1)); }
 
@@ -72,7 +81,7 @@ cat >"$work/two.json" <<'SUITE'
  "optimizers": [{"label": "de", "name": "de"}]}
 SUITE
 if "$bin" run "$work/two.json" --out "$work/two" --quiet >/dev/null 2>&1; then
-  expect 2 "2 problems (rastrigin-2, sphere-2)" paper convergence --runs "$work/two" --out "$work/fig8"
+  study_expect 2 "2 problems (rastrigin-2, sphere-2)" paper convergence --runs "$work/two" --out "$work/fig8"
   # export reads only the files the suite expects: a copied run file is
   # listed as ignored and the exit status is 1 (0 with --no-strict).
   cp "$work/two/runs/sphere-2/de/run-0000.json" "$work/two/runs/sphere-2/de/run-0000 (copy).json"

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Flies designs of front.csv (and the F-optimal and baseline designs) in the
-paper study's mission (`optbench paper figures`: ideal, noise, noise+gust,
+paper study's mission (`optbench-ma2017 paper figures`: ideal, noise, noise+gust,
 seed 1) and writes flights.csv: whole-mission RMS and max position error
 per condition, max tilt, and the LQG-loop plant-input margins that
 `paper figures` reports. Usage: fly.py OPTBENCH."""
 import csv
 import math
+import os
 import subprocess
 import sys
 import tempfile
@@ -13,6 +14,8 @@ from pathlib import Path
 
 here = Path(__file__).resolve().parent
 optbench = sys.argv[1]
+# The study's commands (`paper figures`) are its own executable, beside optbench.
+study = os.path.join(os.path.dirname(optbench), "optbench-ma2017")
 baseline = [3, 3, 3, 0, 0, 0, 0, 0]
 f_optimal = [4, 3.999977188455853, -2, -1.7496673894405226, -0.00044411926049203363,
              0.50218649157379514, 2.366702909088394, -2]
@@ -47,7 +50,7 @@ rows = []
 with tempfile.TemporaryDirectory() as tmp:
     for label, w, z in designs:
         d = Path(tmp) / (w or "fopt")
-        subprocess.run([optbench, "paper", "figures", "--best", *map(repr, z), "--baseline",
+        subprocess.run([study, "paper", "figures", "--best", *map(repr, z), "--baseline",
                         *map(str, baseline), "--seed", "1", "--out", str(d)], check=True,
                        capture_output=True)
         rows.append({"design": label, **summary(d, "best")})

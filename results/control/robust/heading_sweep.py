@@ -3,7 +3,7 @@
 in the linear loop's 90 deg turn at 30 deg/s (problem option
 max_heading_error_deg, problems/helicopter/noise_objective.hpp; F itself is
 unchanged, the bound is a penalty), each best design flown in the paper
-mission (`optbench paper figures`: ideal, noise, noise + gust) with several
+mission (`optbench-ma2017 paper figures`: ideal, noise, noise + gust) with several
 seeds. A design "flies" when, in every flight, the position error stays
 below 10 m and |psi - psi_r| below 32 deg (the fixed heading mismatch at
 which the rotated position loop loses stability). The chosen design is the
@@ -13,6 +13,7 @@ Usage: heading_sweep.py OPTBENCH [BUDGET] [SEEDS] [--plot-only] (--plot-only: re
 heading_front.png from heading_front.csv)."""
 import csv
 import json
+import os
 import math
 import subprocess
 import sys
@@ -21,6 +22,8 @@ from pathlib import Path
 
 here = Path(__file__).resolve().parent
 optbench = sys.argv[1]
+# The study's commands (`paper figures`) are its own executable, beside optbench.
+study = os.path.join(os.path.dirname(optbench), "optbench-ma2017")
 budget = int(sys.argv[2]) if len(sys.argv) > 2 else 3000
 flight_seeds = [int(s) for s in (sys.argv[3] if len(sys.argv) > 3 else "1,2,3").split(",")]
 bounds = [20.0, 15.0, 10.0, 7.0, 5.0, 3.0]
@@ -53,7 +56,7 @@ def describe(z):
 
 def fly(z, seed, tmp):
     out = Path(tmp) / f"s{seed}"
-    subprocess.run([optbench, "paper", "figures", "--best", *map(repr, z), "--baseline",
+    subprocess.run([study, "paper", "figures", "--best", *map(repr, z), "--baseline",
                     *map(str, baseline_z), "--seed", str(seed), "--out", str(out)], check=True,
                    capture_output=True)
     legs = list(csv.DictReader(open(out / "flight_legs.csv")))
