@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,12 +40,13 @@ std::size_t export_ioh(const LoadedResults& r, const fs::path& out) {
     std::string name;
     std::int64_t dimension;
     std::int64_t instance_or_zero;
+    std::optional<double> f_opt;
   };
   std::map<std::string, Key> keys;
   std::map<std::string, std::int64_t> other_ids;
   for (const auto& p : r.suite.at("problems")) {
     const ProblemFacts f = problem_facts(p.at("name"), p.at("options").dump());
-    Key k{0, "", f.dimension, f.instance.value_or(0)};
+    Key k{0, "", f.dimension, f.instance.value_or(0), f.f_opt};
     if (p.at("name") == "bbob" && f.function && bbob_name(*f.function)) {
       k.id = *f.function;
       k.name = bbob_name(*f.function);
@@ -77,15 +79,29 @@ std::size_t export_ioh(const LoadedResults& r, const fs::path& out) {
     const std::string file = "IOHprofiler_f" + std::to_string(k.id) + "_" + k.name;
     file_ids[file] = {k.id, k.name};
     Scenario& s = files[rec.optimizer_label][file][k.dimension];
+    // raw_y as the Analyzer logger writes it: the untransformed objective,
+    // which for IOH's BBOB problems is f - f_opt (the optimum's shift is part
+    // of IOH's objective transformation), so every problem with a known
+    // optimum is written as f - f_opt and the instances of a function pool.
+    const auto raw_y = [&](double f) { return precision_of(f, k.f_opt).value_or(f); };
     s.dat += "evaluations raw_y\n";
     bool any = false;
     double last = 0;
+    std::int64_t last_written = 0;
     for (std::size_t i = 0; i < rec.trace.evaluations.size(); ++i) {
       if (any && !(rec.trace.best[i] < last)) continue;  // improvements only
-      s.dat += std::to_string(rec.trace.evaluations[i]) + " " + round_trip_number(rec.trace.best[i]) + "\n";
+      s.dat += std::to_string(rec.trace.evaluations[i]) + " " +
+               round_trip_number(raw_y(rec.trace.best[i])) + "\n";
       last = rec.trace.best[i];
+      last_written = rec.trace.evaluations[i];
       any = true;
     }
+    // The logger writes the run's last evaluation when it was no improvement
+    // (handle_last_eval); IOHanalyzer takes the block's last evaluation count
+    // as the run's budget (maxRT), so unsuccessful runs are charged in full.
+    // The trace keeps the best-so-far, which this line repeats.
+    if (any && last_written < rec.result.evaluations)
+      s.dat += std::to_string(rec.result.evaluations) + " " + round_trip_number(raw_y(last)) + "\n";
     std::int64_t best_evals = 0;
     for (std::size_t i = 0; i < rec.trace.evaluations.size(); ++i)
       if (rec.trace.best[i] <= rec.result.best_value) {
@@ -94,7 +110,10 @@ std::size_t export_ioh(const LoadedResults& r, const fs::path& out) {
       }
     s.runs.push_back({{"instance", k.instance_or_zero > 0 ? k.instance_or_zero : rec.run + 1},
                       {"evals", rec.result.evaluations},
-                      {"best", {{"evals", best_evals}, {"y", rec.result.best_value}, {"x", as_std_vector(rec.result.best_x)}}}});
+                      {"best",
+                       {{"evals", best_evals},
+                        {"y", raw_y(rec.result.best_value)},
+                        {"x", as_std_vector(rec.result.best_x)}}}});
     ++written;
   }
   for (const auto& [opt, by_file] : files) {

@@ -64,6 +64,16 @@ struct RunRecord {
   [[nodiscard]] std::string id() const;  // "problem/optimizer/run"
 };
 
+// The precision f - f_opt of a value on a problem whose optimum f_opt is
+// known (COCO's and IOHprofiler's measure for BBOB: Hansen et al., COCO
+// performance assessment, Optim. Methods Softw. 36(1), 2021); nullopt where
+// the optimum is unknown. The one definition used by run files, runs.csv,
+// the exports, `optimize` and Python.
+[[nodiscard]] inline std::optional<double> precision_of(double value, std::optional<double> f_opt) {
+  if (!f_opt) return std::nullopt;
+  return value - *f_opt;
+}
+
 // x as a std::vector (what nlohmann::json writes as an array of numbers).
 [[nodiscard]] std::vector<double> as_std_vector(const Vector& x);
 
