@@ -124,7 +124,7 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
                        {"seed", seed},
                        {"wall_seconds", seconds},
                        {"build", build_info()}};
-    out.update(run_result_to_json(r));
+    out.update(run_result_to_json(r, problem->known_optimum()));
     std::string write_error;
     if (!opts->out.empty()) {
       RunRecord record;

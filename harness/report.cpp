@@ -393,8 +393,8 @@ std::string runs_csv(const std::vector<RunRecord>& records, const Facts& facts) 
          << "," << optional_text(f.function) << "," << optional_text(f.instance) << ","
          << rec.optimizer_label << "," << rec.optimizer_name << "," << rec.run << "," << rec.seed
          << "," << number(rec.result.best_value) << "," << (f.f_opt ? number(*f.f_opt) : "NA") << ","
-         << (f.f_opt ? number(rec.result.best_value - *f.f_opt) : "NA") << "," << rec.result.evaluations << ","
-         << rec.result.iterations << "," << to_string(rec.result.stop_reason) << "," << rec.result.failed_evaluations << ","
+         << (f.f_opt ? number(*precision_of(rec.result.best_value, f.f_opt)) : "NA") << ","
+         << rec.result.evaluations << "," << rec.result.iterations << "," << to_string(rec.result.stop_reason) << "," << rec.result.failed_evaluations << ","
          << number(rec.wall_seconds) << "\n";
   }
   return runs.str();
@@ -412,7 +412,7 @@ std::pair<std::string, std::string> trace_csvs(const std::vector<RunRecord>& rec
     const ProblemFacts& f = facts.at(rec.problem_label);
     for (std::size_t i = 0; i < rec.trace.evaluations.size(); ++i)
       convergence << key << rec.trace.evaluations[i] << "," << number(rec.trace.best[i]) << ","
-                  << (f.f_opt ? number(rec.trace.best[i] - *f.f_opt) : "NA") << "\n";
+                  << (f.f_opt ? number(*precision_of(rec.trace.best[i], f.f_opt)) : "NA") << "\n";
     for (std::size_t i = 0; i < rec.trace.iteration_evaluations.size(); ++i)
       iterations << key << rec.trace.iterations[i] << "," << rec.trace.iteration_evaluations[i]
                  << "," << number(rec.trace.iteration_best[i]) << "\n";

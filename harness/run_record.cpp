@@ -23,9 +23,9 @@ std::vector<double> as_std_vector(const Vector& x) {
   return std::vector<double>(x.data(), x.data() + x.size());
 }
 
-json run_result_to_json(const RunResult& r) {
+json run_result_to_json(const RunResult& r, std::optional<double> f_opt) {
   const FailureCounts& c = r.failure_counts;
-  return {{"best_value", r.best_value},
+  json out{{"best_value", r.best_value},
           {"best_x", as_std_vector(r.best_x)},
           {"evaluations", r.evaluations},
           {"iterations", r.iterations},
@@ -37,6 +37,11 @@ json run_result_to_json(const RunResult& r) {
             {"not_a_number", c.not_a_number},
             {"infinite", c.infinite},
             {"time_limit", c.time_limit}}}};
+  if (const auto precision = precision_of(r.best_value, f_opt)) {
+    out["f_opt"] = *f_opt;
+    out["precision"] = *precision;
+  }
+  return out;
 }
 
 StopReason stop_reason_from_string(const std::string& text) {
@@ -73,6 +78,7 @@ void store_result(RunRecord& record, const RunResult& result, const ConvergenceT
                   const Problem& problem) {
   record.result = result;
   record.trace = trace;
+  record.f_opt = problem.known_optimum();
   record.controller = nullptr;
   try {
     json description = problem.describe(result.best_x);
@@ -113,7 +119,7 @@ json run_record_to_json(const RunRecord& r) {
     document["wall_seconds"] = r.wall_seconds;
     return document;
   }
-  document["result"] = run_result_to_json(r.result);
+  document["result"] = run_result_to_json(r.result, r.f_opt);
   document["result"]["wall_seconds"] = r.wall_seconds;
   if (!r.controller.is_null()) document["controller"] = r.controller;
   document["convergence"] = {{"evaluations", r.trace.evaluations}, {"best", r.trace.best}};
@@ -164,6 +170,7 @@ RunRecord run_record_from_json(const json& d) {
       throw std::runtime_error("status is '" + status + "', expected 'completed' or 'failed'");
     r.result = run_result_from_json(d.at("result"));
     r.wall_seconds = d.at("result").at("wall_seconds").get<double>();
+    if (d.at("result").contains("f_opt")) r.f_opt = d.at("result").at("f_opt").get<double>();
     if (d.contains("controller")) r.controller = d.at("controller");
     const json& c = d.at("convergence");
     r.trace.evaluations = c.at("evaluations").get<std::vector<std::int64_t>>();

@@ -60,6 +60,10 @@ struct RunRecord {
   // gains, closed-loop facts); file field "controller", null (absent) for
   // every other problem. See store_result.
   nlohmann::json controller;
+  // The problem's known optimum (Problem::known_optimum), file fields
+  // result.f_opt and result.precision = best_value - f_opt, written only when
+  // known; set by store_result, nullopt in files written before the fields.
+  std::optional<double> f_opt;
 
   [[nodiscard]] std::string id() const;  // "problem/optimizer/run"
 };
@@ -81,8 +85,10 @@ struct RunRecord {
 // which the record adds) and as `optbench optimize` prints it:
 // best_value, best_x, evaluations, iterations, stop_reason,
 // failed_evaluations, first_failure, failure_counts {exceptions,
-// not_a_number, infinite, time_limit}.
-nlohmann::json run_result_to_json(const RunResult& result);
+// not_a_number, infinite, time_limit}; and, when the problem's optimum is
+// known, f_opt and precision (precision_of(best_value, f_opt)).
+nlohmann::json run_result_to_json(const RunResult& result,
+                                  std::optional<double> f_opt = std::nullopt);
 // Throws nlohmann::json::exception or std::runtime_error. Files written before
 // failure_counts existed read with zero counts.
 RunResult run_result_from_json(const nlohmann::json& object);

@@ -472,6 +472,7 @@ struct PyResult {
   FailureCounts failure_counts;
   ConvergenceTrace trace;
   double wall_seconds = 0.0;
+  std::optional<double> f_opt;  // the problem's known optimum
 };
 
 std::shared_ptr<Problem> resolve_problem(const py::object& problem, const py::object& options) {
@@ -589,6 +590,7 @@ PyResult optimize(const py::object& optimizer_arg, const py::object& problem_arg
   }
   raise_pending(python_problem, watcher);
   out.failure_counts = result.failure_counts;
+  out.f_opt = problem->known_optimum();
   out.result = std::move(result);
   out.trace = recorder.trace();
   return out;
@@ -922,6 +924,11 @@ py::dict read_results(const std::string& dir) {
     row["run"] = r.run;
     row["seed"] = r.seed;
     row["best_value"] = r.result.best_value;
+    // The run file's result.f_opt and precision (None where the optimum is
+    // unknown, and in files written before the fields).
+    const auto precision = precision_of(r.result.best_value, r.f_opt);
+    row["f_opt"] = r.f_opt ? py::object(py::float_(*r.f_opt)) : py::object(py::none());
+    row["precision"] = precision ? py::object(py::float_(*precision)) : py::object(py::none());
     row["evaluations"] = r.result.evaluations;
     row["iterations"] = r.result.iterations;
     row["stop_reason"] = to_string(r.result.stop_reason);
@@ -1181,6 +1188,11 @@ PYBIND11_MODULE(_optbench, m) {
       .def_readonly("seed", &PyResult::seed)
       .def_property_readonly("best_x", [](const PyResult& r) { return to_numpy(r.result.best_x); })
       .def_property_readonly("best_value", [](const PyResult& r) { return r.result.best_value; })
+      .def_property_readonly("f_opt", [](const PyResult& r) { return r.f_opt; },
+                             "The problem's known optimum; None where it is unknown.")
+      .def_property_readonly("precision",
+                             [](const PyResult& r) { return precision_of(r.result.best_value, r.f_opt); },
+                             "best_value - f_opt; None where the optimum is unknown.")
       .def_property_readonly("evaluations", [](const PyResult& r) { return r.result.evaluations; })
       .def_property_readonly("iterations", [](const PyResult& r) { return r.result.iterations; })
       .def_property_readonly("stop_reason",

@@ -9,6 +9,9 @@ DIR/figures/ecdf_aggregated_d<D>.{png,svg} (COCO-style runtime ECDF over
 functions and targets, x = evaluations / D, with the virtual best) and, for
 control problems (DIR/step_responses.csv, the simulated closed loops of each
 optimiser's best controller), DIR/figures/step_responses_<problem>.{png,svg}.
+Where a problem's optimum is known (stats.json f_opt), its convergence and
+final-value panels plot the precision f - f_opt on a log axis with a floor at
+its final (smallest) target precision, and say so in the title and on the axis.
 Uses matplotlib (Debian: python3-matplotlib)
 with the non-interactive Agg backend. Exit status 3 means matplotlib or numpy
 is missing, so the caller can say what to install.
@@ -69,6 +72,30 @@ def y_scale(ax, values):
         ax.set_ylim(bottom=0.0)
 
 
+def precision_floor(problem):
+    """Where the optimum f_opt is known: the floor of a precision axis, the
+    final (smallest positive) target precision, 1e-8 (COCO's final target)
+    when the problem has none; None where f_opt is unknown."""
+    f_opt = problem.get("f_opt")
+    if f_opt is None:
+        return None
+    precisions = [t - f_opt for t in problem.get("targets", []) if t - f_opt > 0]
+    return min(precisions) if precisions else 1e-8
+
+
+def as_precision(values, problem, floor):
+    """f - f_opt, at least `floor` (a log axis shows no zero: COCO's plots do the same)."""
+    return np.maximum(np.asarray(values, dtype=float) - problem["f_opt"], floor)
+
+
+def mark_precision_axis(ax, floor, what):
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=floor / 2)
+    ax.set_ylabel(f"{what} f − f_opt")
+    ax.text(0.01, 0.01, f"f − f_opt, floor {floor:.0e} (final target)", transform=ax.transAxes,
+            ha="left", va="bottom", fontsize=7, color="grey")
+
+
 def save(fig, out_dir, name):
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     for ext in ("png", "svg"):
@@ -89,8 +116,12 @@ def convergence_figure(stats, convergence, out_dir):
     budget = max(max(e) for e, _ in traces.values()) if traces else 1
     grid = np.unique(np.round(np.logspace(0, math.log10(max(budget, 2)), 200)).astype(int))
     problems = stats["problems"]
-    fig, axes = make_axes(len(problems), "Convergence: median best-so-far, IQR band")
+    title = "Convergence: median best-so-far, IQR band"
+    if any(p.get("f_opt") is not None for p in problems):
+        title += " (f − f_opt on a log axis where the optimum is known)"
+    fig, axes = make_axes(len(problems), title)
     for ax, problem in zip(axes, problems):
+        floor = precision_floor(problem)
         shown = []
         for opt in problem["optimizers"]:
             runs = [v for (p, o, _), v in traces.items() if p == problem["label"] and o == opt["label"]]
@@ -102,6 +133,8 @@ def convergence_figure(stats, convergence, out_dir):
                 curve = np.where(idx >= 0, np.asarray(best)[np.clip(idx, 0, None)], np.nan)
                 curves.append(curve)
             curves = np.vstack(curves)
+            if floor is not None:
+                curves = as_precision(curves, problem, floor)
             median = np.nanmedian(curves, axis=0)
             q1, q3 = np.nanpercentile(curves, [25, 75], axis=0)
             line, = ax.plot(grid, median, label=f"{opt['label']} (n={len(runs)})")
@@ -114,6 +147,13 @@ def convergence_figure(stats, convergence, out_dir):
         # the valid designs are compared: cut the axis below them.
         cut = problem.get("penalty_min")
         top = problem.get("feasible_max")
+        ax.set_title(problem["label"])
+        ax.set_xlabel("function evaluations")
+        ax.grid(True, which="major", alpha=0.3)
+        ax.legend(fontsize=8)
+        if floor is not None:
+            mark_precision_axis(ax, floor, "best-so-far")
+            continue
         if cut is not None and top is not None:
             shown = [v for v in shown if v < cut]
         y_scale(ax, shown)
@@ -121,22 +161,24 @@ def convergence_figure(stats, convergence, out_dir):
             ax.set_ylim(top=min(cut, 2.0 * max(shown)))
             ax.text(0.99, 0.99, f"penalties (>= {cut:.3g}) cut", transform=ax.transAxes,
                     ha="right", va="top", fontsize=7, color="grey")
-        ax.set_title(problem["label"])
-        ax.set_xlabel("function evaluations")
         ax.set_ylabel("best-so-far value")
-        ax.grid(True, which="major", alpha=0.3)
-        ax.legend(fontsize=8)
     save(fig, out_dir, "convergence")
 
 
 def final_values_figure(stats, runs, out_dir):
     problems = stats["problems"]
-    fig, axes = make_axes(len(problems), "Final best value per run")
+    title = "Final best value per run"
+    if any(p.get("f_opt") is not None for p in problems):
+        title += " (f − f_opt on a log axis where the optimum is known)"
+    fig, axes = make_axes(len(problems), title)
     for ax, problem in zip(axes, problems):
+        floor = precision_floor(problem)
         labels, data = [], []
         for opt in problem["optimizers"]:
             values = [float(r["best_value"]) for r in runs
                       if r["problem"] == problem["label"] and r["optimizer"] == opt["label"]]
+            if values and floor is not None:
+                values = list(as_precision(values, problem, floor))
             if values:
                 labels.append(opt["label"])
                 data.append(values)
@@ -145,10 +187,13 @@ def final_values_figure(stats, runs, out_dir):
         for i, values in enumerate(data, start=1):  # the runs themselves, jittered
             jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(values))
             ax.scatter(np.full(len(values), i) + jitter, values, s=8, alpha=0.5, color="grey", zorder=3)
-        y_scale(ax, [v for values in data for v in values])
         ax.set_title(problem["label"])
         ax.set_xlabel("optimiser")
-        ax.set_ylabel("final best value")
+        if floor is not None:
+            mark_precision_axis(ax, floor, "final")
+        else:
+            y_scale(ax, [v for values in data for v in values])
+            ax.set_ylabel("final best value")
         ax.grid(True, axis="y", alpha=0.3)
         ax.tick_params(axis="x", labelrotation=20)
     from matplotlib.lines import Line2D

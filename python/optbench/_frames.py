@@ -28,7 +28,8 @@ class Results:
     """A results directory as DataFrames, with the columns of ``optbench export``:
 
     runs: run_id, problem, problem_name, optimizer, optimizer_name, run, seed,
-      best_value, evaluations, iterations, stop_reason, failed_evaluations,
+      best_value, f_opt, precision (best_value - f_opt; None where the optimum
+      is unknown), evaluations, iterations, stop_reason, failed_evaluations,
       wall_seconds, best_x (a numpy array per run)
     convergence: run_id, problem, optimizer, run, evaluation, best
     iterations: run_id, problem, optimizer, run, iteration, evaluations, best
@@ -42,7 +43,8 @@ class Results:
         self.directory = _os.fspath(directory)
         self.suite = raw["suite"]
         columns = ["run_id", "problem", "problem_name", "optimizer", "optimizer_name", "run",
-                   "seed", "best_value", "evaluations", "iterations", "stop_reason",
+                   "seed", "best_value", "f_opt", "precision", "evaluations", "iterations",
+                   "stop_reason",
                    "failed_evaluations", "wall_seconds", "best_x"]
         self.runs = pd.DataFrame(raw["runs"], columns=columns)
         self.runs["seed"] = self.runs["seed"].astype("uint64")

@@ -43,6 +43,12 @@ def test_bit_identical_to_cli(cli, optimizer, problem, options, budget, seed, pa
     assert r.failures == expected["failed_evaluations"]
     assert r.parameters == expected["parameters"]
     assert r.seed == seed and r.problem == problem and r.optimizer == optimizer
+    # f_opt and precision where the optimum is known (classic functions: 0), absent/None otherwise.
+    assert r.f_opt == expected.get("f_opt") and r.precision == expected.get("precision")
+    if problem == "helicopter":
+        assert r.f_opt is None and "f_opt" not in expected
+    else:
+        assert r.f_opt == 0.0 and r.precision == r.best_value
 
 
 def test_target_and_iteration_limits_match_cli(cli):

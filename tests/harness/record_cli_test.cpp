@@ -83,6 +83,39 @@ TEST(OptimizeOut, WritesARunFileTheRecordReaderReads) {
   EXPECT_FALSE(record->budget_target);
 }
 
+TEST(OptimizeOut, KnownOptimumGivesFOptAndPrecisionInTheOutputAndTheFile) {
+  const TempDir dir("bbob");
+  const fs::path file = dir / "run.json";
+  ASSERT_EQ(optbench("optimize --problem bbob --problem-options "
+                     "'{\"function\": 3, \"instance\": 2, \"dimension\": 2}' --optimizer de "
+                     "--budget 200 --seed 5 --out '" + file.string() + "'",
+                     dir / "stdout", dir / "stderr"),
+            0)
+      << read_output(dir / "stderr");
+  const json printed = json::parse(read_output(dir / "stdout"));
+  const json document = json::parse(read_output(file));
+  const json& result = document.at("result");
+  ASSERT_TRUE(printed.contains("f_opt")) << printed.dump();
+  ASSERT_TRUE(result.contains("f_opt")) << result.dump();
+  // BBOB's f_opt is instance-dependent and nonzero, so precision differs from best_value.
+  EXPECT_NE(result.at("f_opt").get<double>(), 0.0);
+  EXPECT_EQ(printed.at("f_opt"), result.at("f_opt"));
+  EXPECT_EQ(result.at("precision").get<double>(),
+            result.at("best_value").get<double>() - result.at("f_opt").get<double>());
+  EXPECT_EQ(printed.at("precision"), result.at("precision"));
+  const auto record = read_run_record(file);
+  ASSERT_TRUE(record);
+  EXPECT_EQ(record->f_opt, result.at("f_opt").get<double>());
+  // The helicopter's optimum is unknown: neither field.
+  ASSERT_EQ(optbench("optimize --problem helicopter --optimizer pso --budget 20 --seed 4",
+                     dir / "stdout", dir / "stderr"),
+            0)
+      << read_output(dir / "stderr");
+  const json heli = json::parse(read_output(dir / "stdout"));
+  EXPECT_FALSE(heli.contains("f_opt"));
+  EXPECT_FALSE(heli.contains("precision"));
+}
+
 TEST(OptimizeOut, ControlProblemsGetTheControllerAndTheTarget) {
   const TempDir dir("heli");
   const fs::path file = dir / "heli.json";

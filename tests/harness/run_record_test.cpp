@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -157,6 +158,39 @@ TEST(RunRecord, TargetIsWrittenOnlyWhenSet) {
   const json d = run_record_to_json(r);
   EXPECT_EQ(d.at("budget").at("target"), 1e-3);
   EXPECT_EQ(run_record_from_json(d).budget_target, 1e-3);
+}
+
+// A problem with a known optimum.
+class ShiftedSphere final : public Problem {
+ public:
+  [[nodiscard]] std::string name() const override { return "shifted"; }
+  [[nodiscard]] Bounds bounds() const override {
+    return {Vector::Constant(3, -1.0), Vector::Constant(3, 1.0)};
+  }
+  [[nodiscard]] double evaluate(const VectorRef& x) const override { return x.squaredNorm() - 2.5; }
+  [[nodiscard]] std::optional<double> known_optimum() const override { return -2.5; }
+};
+
+TEST(RunRecord, KnownOptimumGivesFOptAndPrecisionInTheResult) {
+  RunRecord r = sample_record();
+  const RunResult result = sample_result();
+  store_result(r, result, r.trace, ShiftedSphere());
+  EXPECT_EQ(r.f_opt, -2.5);
+  const json d = run_record_to_json(r);
+  EXPECT_EQ(d.at("result").at("f_opt"), -2.5);
+  EXPECT_EQ(d.at("result").at("precision").get<double>(), result.best_value + 2.5);
+  EXPECT_EQ(d.at("result").at("best_value").get<double>(), result.best_value);  // unchanged
+  EXPECT_EQ(run_record_from_json(d).f_opt, -2.5);
+  EXPECT_EQ(run_record_to_json(run_record_from_json(d)), d);
+  // optimize prints the same object.
+  EXPECT_EQ(run_result_to_json(result, -2.5).at("precision"), d.at("result").at("precision"));
+  // No known optimum: neither field, and files without them read as unknown.
+  store_result(r, result, r.trace, DescribedProblem(DescribedProblem::Kind::plain));
+  EXPECT_FALSE(r.f_opt);
+  const json plain = run_record_to_json(r);
+  EXPECT_FALSE(plain.at("result").contains("f_opt"));
+  EXPECT_FALSE(plain.at("result").contains("precision"));
+  EXPECT_FALSE(run_record_from_json(plain).f_opt);
 }
 
 TEST(RunRecord, ControllerBlockHoldsTheDescriptionOfTheBestDesign) {
