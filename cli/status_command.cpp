@@ -43,7 +43,7 @@ int show_status(const StatusOptions& o) {
   const nlohmann::json stored = read_json_file(stored_path, "results directory suite");
   Suite suite;
   try {
-    suite = parse_suite(stored, o.dir);
+    suite = parse_suite(stored, o.dir, SuiteUse::results);
   } catch (const ConfigError& e) {
     throw ConfigError(stored_path + ": " + e.what());
   }

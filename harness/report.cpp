@@ -342,7 +342,7 @@ LoadedResults load_results(const fs::path& dir) {
                       "' is not a results directory (no suite.json); run `optbench run SUITE "
                       "--out DIR` first");
   r.suite = read_json_file(suite_path);
-  const Suite suite = parse_suite(r.suite, dir);
+  const Suite suite = parse_suite(r.suite, dir, SuiteUse::results);
   std::set<fs::path> expected_paths;
   load_expected_runs(dir, suite, r, expected_paths);
   const std::vector<std::string> others = unexpected_run_files(dir, expected_paths);

@@ -214,7 +214,8 @@ std::vector<double> parse_precisions(const json& v, const std::string& path) {
 // "plugins": paths relative to the suite file's folder (strings), or the
 // canonical {"file", "path"} objects of a stored suite.json (loaded from
 // "path", where the suite that wrote it found them).
-std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesystem::path& base_dir) {
+std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesystem::path& base_dir,
+                                            SuiteUse use) {
   const std::string path = "suite.plugins";
   if (!list.is_array())
     throw ConfigError(path + " must be an array of shared-library paths, got " + type_name(list));
@@ -233,6 +234,15 @@ std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesys
       if (file.is_relative() && !base_dir.empty()) file = base_dir / file;
     }
     if (plugin.file.empty()) throw ConfigError(item + " must not be empty");
+    if (use == SuiteUse::results) {
+      try {
+        plugin.path = load_plugin(file, item).path;
+      } catch (const ConfigError&) {
+        plugin.path = file;  // readers need no plugin: its entries are taken as stored
+      }
+      plugins.push_back(std::move(plugin));
+      continue;
+    }
     plugin.path = load_plugin(file, item).path;
     plugins.push_back(std::move(plugin));
   }
@@ -241,7 +251,7 @@ std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesys
 
 }  // namespace
 
-Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
+Suite parse_suite(const json& document, const std::filesystem::path& base_dir, SuiteUse use) {
   const std::string root = "suite";
   require_object(document, root);
   check_keys(document, root,
@@ -249,7 +259,8 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
               "targets", "target_precisions", "problems", "optimizers", "plugins"});
   Suite suite;
   // Plugins first: their problems and optimisers are validated below.
-  if (document.contains("plugins")) suite.plugins = load_suite_plugins(document.at("plugins"), base_dir);
+  if (document.contains("plugins"))
+    suite.plugins = load_suite_plugins(document.at("plugins"), base_dir, use);
   suite.name = require_label(require(document, root, "name"), root + ".name");
   if (document.contains("description"))
     suite.description = require_string(document.at("description"), root + ".description");
@@ -350,10 +361,25 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
       if (!problem_labels.insert(sp.label).second)
         throw ConfigError(where + ".label = '" + sp.label +
                           "' is used twice; give each problem instance its own label");
-      const auto problem = validate_entry(problem_registry(), sp.name, instance_options,
-                                          path + ".name", where + ".options");
+      std::unique_ptr<Problem> problem;
+      try {
+        problem = validate_entry(problem_registry(), sp.name, instance_options, path + ".name",
+                                 where + ".options");
+      } catch (const ConfigError& e) {
+        if (use != SuiteUse::results) throw;
+        if (suite.evaluations_per_dimension > 0 && evaluations == 0)
+          throw ConfigError(where + ": the budget per dimension needs the problem's dimension, "
+                            "and it cannot be built here (" + e.what() + ")");
+        if (!precisions.empty())
+          throw ConfigError(where + ".target_precisions need the problem's optimum, and it "
+                            "cannot be built here (" + e.what() + ")");
+      }
       sp.options = std::move(instance_options);
-      sp.dimension = static_cast<std::int64_t>(problem->dimension());
+      if (problem) {
+        sp.dimension = static_cast<std::int64_t>(problem->dimension());
+      } else if (sp.options.contains("dimension") && sp.options.at("dimension").is_number_integer()) {
+        sp.dimension = sp.options.at("dimension").get<std::int64_t>();
+      }
       sp.max_evaluations = evaluations > 0 ? evaluations
                            : suite.evaluations_per_dimension > 0
                                ? suite.evaluations_per_dimension * sp.dimension
@@ -382,8 +408,12 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir) {
                         "' is used twice; give each optimiser configuration its own label");
     const json parameters = o.contains("parameters") ? o.at("parameters") : json::object();
     require_object(parameters, path + ".parameters");
-    validate_entry(optimizer_registry(), so.name, parameters, path + ".name",
-                   path + ".parameters");
+    try {
+      validate_entry(optimizer_registry(), so.name, parameters, path + ".name",
+                     path + ".parameters");
+    } catch (const ConfigError&) {
+      if (use != SuiteUse::results) throw;  // readers take it as stored
+    }
     so.parameters = parameters;
     suite.optimizers.push_back(std::move(so));
   });

@@ -60,11 +60,27 @@ struct Suite {
 // The termination of a run on `problem`: the suite's, with the problem's budget.
 Termination problem_termination(const Suite& suite, const SuiteProblem& problem);
 
+// What a parsed suite is for.
+//  - run: running it (`run`, `--resume`, shards, MPI, Python's run_suite):
+//    every problem and optimiser must be built from the registries here.
+//  - results: reading a results directory's stored suite.json (`report`,
+//    `export`, `status`, Python's compare/report), which needs labels, names,
+//    options, parameters, budgets and targets but no optimiser or problem
+//    object: entries the registries cannot build in this process (a Python
+//    optimiser, a plugin's not loaded, a model file not found from here) are
+//    taken as stored, a plugin that does not load is skipped, and a problem
+//    that cannot be built gets the dimension its options give (0 otherwise).
+//    Only what cannot be read without the problem is refused: a per-dimension
+//    budget or target precisions of such a problem (canonical suite files
+//    resolve both).
+enum class SuiteUse { run, results };
+
 // Parses and validates; fields in messages read "suite.problems[0].options.dimension".
 // "plugins" (an array of shared-library paths, relative to `base_dir`; or, in
 // the canonical form, objects {"file", "path"}) are loaded first, each with
 // load_plugin(path, "suite.plugins[i]").
-Suite parse_suite(const nlohmann::json& document, const std::filesystem::path& base_dir = {});
+Suite parse_suite(const nlohmann::json& document, const std::filesystem::path& base_dir = {},
+                  SuiteUse use = SuiteUse::run);
 Suite load_suite_file(const std::filesystem::path& path);
 
 // The suite in canonical JSON form (what the runner stores as DIR/suite.json

@@ -32,9 +32,10 @@ target_compile_definitions(plugin_tests PRIVATE
 # run --threads through the optbench executable (record_cli_test), a report
 # where every value is a penalty (report_penalty_test) and the report of
 # control suites: best controllers, step metrics, step responses
-# (report_controller_test).
+# (report_controller_test); report, export and status of a directory whose
+# optimiser is not registered in the reading process (unregistered_reader_test).
 optbench_test(harness_record_tests LINK optbench_harness
   SOURCES json_io_test.cpp convergence_test.cpp run_record_test.cpp record_cli_test.cpp
-  report_penalty_test.cpp report_controller_test.cpp)
+  report_penalty_test.cpp report_controller_test.cpp unregistered_reader_test.cpp)
 add_dependencies(harness_record_tests optbench)
 target_compile_definitions(harness_record_tests PRIVATE OPTBENCH_BIN="$<TARGET_FILE:optbench>")
