@@ -14,6 +14,7 @@
 
 #include "optbench/cli/commands.hpp"
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/version.hpp"
 #include "optbench/problems/helicopter/controller_export.hpp"
@@ -53,11 +54,7 @@ void export_controller(const std::string& problem, const nlohmann::json& details
     text = heli::controller_to_python(controller);
   else
     throw ConfigError("--export = '" + path + "': the file name must end in .json, .m or .py");
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw ConfigError("--export = '" + path + "': cannot write the file");
-  out << text;
-  out.flush();
-  if (!out) throw ConfigError("--export = '" + path + "': writing failed");
+  write_file_atomically(path, text);
 }
 
 Vector parse_list(const std::string& field, const std::string& text) {

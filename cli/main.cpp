@@ -1,4 +1,7 @@
 // optbench: benchmark optimisation algorithms in parallel.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <functional>
 #include <string>
@@ -10,6 +13,20 @@
 #include "optbench/cli/commands.hpp"
 #include "optbench/harness/plugin.hpp"
 #include "optbench/harness/version.hpp"
+
+namespace {
+
+// Standard output is an output like any file: a failed write (stdout on a
+// full disk or /dev/full) is an error of the command, exit status 1.
+int with_stdout_checked(int status) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return status;
+  std::cerr << "optbench: failed: cannot write standard output: " << std::strerror(errno) << "\n";
+  return status != 0 ? status : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"optbench " + optbench::version_string() +
@@ -47,7 +64,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& plugin : plugins) (void)optbench::load_plugin(plugin, "--plugin");
-    return dispatch.action ? dispatch.action() : 0;
+    return with_stdout_checked(dispatch.action ? dispatch.action() : 0);
   } catch (const optbench::ConfigError& e) {
     std::cerr << "optbench: error: " << e.what() << "\n";
     return 2;

@@ -116,25 +116,26 @@ int run_generate(const GenerateOptions& o) {
   const auto records = sysid::generate_flight_records(model, o.generator);
   nlohmann::json files = nlohmann::json::array();
   std::vector<std::string> written;
+  const std::string truth_path = (fs::path(o.out_dir) / "true-model.json").string();
   try {
     check_interrupt();
     for (std::size_t i = 0; i < records.size(); ++i) {
       std::ostringstream name;
       name << "record-" << std::setw(2) << std::setfill('0') << i + 1 << ".csv";
       const std::string path = (fs::path(o.out_dir) / name.str()).string();
-      written.push_back(path);
       sysid::write_flight_record(records[i], path);
+      written.push_back(path);
       files.push_back(path);
       check_interrupt();
     }
-  } catch (const Interrupted&) {
-    // No partial set of records: what this run wrote is removed again.
-    std::error_code ec;
-    for (const auto& path : written) fs::remove(path, ec);
+    heli::save_model_file(model, truth_path);
+    written.push_back(truth_path);
+  } catch (...) {
+    // No partial set of records (Ctrl-C, a failed write): what this run
+    // wrote is removed again.
+    for (const auto& path : written) remove_written_output(path);
     throw;
   }
-  const std::string truth_path = (fs::path(o.out_dir) / "true-model.json").string();
-  heli::save_model_file(model, truth_path);
   const auto& g = o.generator;
   nlohmann::json out{{"records", files},
                      {"true_model", truth_path},
@@ -152,7 +153,7 @@ int run_generate(const GenerateOptions& o) {
                      {"channels", std::vector<std::string>(sysid::measured_columns.begin(),
                                                            sysid::measured_columns.end())},
                      {"build", build_info()}};
-  std::ofstream(fs::path(o.out_dir) / "generator.json") << out.dump(2) << "\n";
+  write_file_atomically(fs::path(o.out_dir) / "generator.json", out.dump(2) + "\n");
   std::cout << out.dump(2) << "\n";
   return 0;
 }
@@ -212,8 +213,7 @@ int run_identify(const IdentifyCliOptions& o) {
     write_error = e.what();
   }
   if (interrupt_requested()) {  // arrived during the write: take it back
-    std::error_code ec;
-    if (write_error.empty()) std::filesystem::remove(o.out_model, ec);
+    if (write_error.empty()) remove_written_output(o.out_model);
     throw_interrupted();
   }
   nlohmann::json stages = nlohmann::json::array();
@@ -297,8 +297,7 @@ int run_validate(const ValidateOptions& o) {
     out["versus_true_model"] = parameter_errors(model, heli::load_model_file(o.true_model_file));
   if (!o.trace_out.empty()) {
     check_interrupt();
-    std::ofstream trace(o.trace_out);
-    if (!trace) throw ConfigError("--trace-out: '" + o.trace_out + "' cannot be written");
+    TextFile trace(o.trace_out);
     trace << "# " << results.front().origin << ", model " << o.model_file << "\n";
     trace << "time,phi_measured,phi_model,theta_measured,theta_model,r_measured,r_model\n";
     trace << std::setprecision(9);
@@ -307,10 +306,9 @@ int run_validate(const ValidateOptions& o) {
       for (Eigen::Index c = 0; c < t.cols(); ++c) trace << (c ? "," : "") << t(k, c);
       trace << "\n";
     }
-    trace.close();
-    if (interrupt_requested()) {  // arrived during the write: no partial trace
-      std::error_code ec;
-      std::filesystem::remove(o.trace_out, ec);
+    trace.commit();
+    if (interrupt_requested()) {  // arrived during the write: take the trace back
+      remove_written_output(o.trace_out);
       throw_interrupted();
     }
     out["trace_file"] = o.trace_out;

@@ -1,24 +1,15 @@
 #pragma once
-// Writing result files so that a crash, a kill or a full disk never leaves a
-// truncated file under the final name: write a temporary file in the same
-// directory, flush and fsync it, rename it over the target (atomic on POSIX
-// within one file system), then fsync the directory so the rename persists.
+// Result files: the atomic writer (core/file_io.hpp: temporary file + fsync +
+// rename, special files written in place, never renamed over) and the
+// bookkeeping of its temporaries ("<target>.<pid>.<n>.partial").
 #include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <string_view>
+
+#include "optbench/core/file_io.hpp"
 
 namespace optbench {
-
-// Suffix of temporary files; readers ignore files ending in it.
-inline constexpr std::string_view temporary_suffix = ".partial";
-
-// Throws std::runtime_error (with the path and errno text) on failure, after
-// removing the temporary file. `before_rename` is a test hook called after
-// the data is written and synced, before the rename.
-void write_file_atomically(const std::filesystem::path& target, std::string_view content,
-                           const std::function<void()>& before_rename = {});
 
 // True for a name this module gives its temporaries: "<target>.<pid>.<n>.partial"
 // (pid and n decimal), and the pid it carries.
@@ -36,11 +27,6 @@ std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 // caller that knows no live writer can own those targets (it holds their lock).
 std::size_t remove_temporaries(const std::filesystem::path& dir,
                                const std::function<bool(const std::filesystem::path&)>& owned);
-
-// Fails before any work when a file at `path` could not be written: its
-// folder is missing or not writable (probed by creating and removing a
-// temporary sibling). ConfigError naming `field` and the path.
-void check_writable(const std::string& field, const std::filesystem::path& path);
 
 // `label` usable as a file or folder name on any system: every character
 // other than a letter, a digit or '-' replaced by '_' (the exporters' folder

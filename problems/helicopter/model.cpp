@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/core/json_input.hpp"
 
 namespace optbench::heli {
@@ -213,21 +214,7 @@ Model load_model_file(const std::string& path) {
 }
 
 void save_model_file(const Model& model, const std::string& path) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw ConfigError("cannot write model file '" + path + "'");
-    out << model_to_json(model).dump(2) << "\n";
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());  // no partial file left behind
-      throw ConfigError("failed writing model file '" + path + "'");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw ConfigError("cannot move '" + temporary + "' to '" + path + "'");
-  }
+  write_file_atomically(path, model_to_json(model).dump(2) + "\n");
 }
 
 }  // namespace optbench::heli

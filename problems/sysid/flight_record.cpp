@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 
 namespace optbench::sysid {
 
@@ -193,8 +194,7 @@ FlightRecord read_flight_record(const std::string& path) {
 }
 
 void write_flight_record(const FlightRecord& record, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw ConfigError("flight record '" + path + "' cannot be written");
+  TextFile out(path);
   out << "# " << format_tag << "\n";
   for (const auto& c : record.comments) out << "# " << c << "\n";
   out << joined_header() << "\n";
@@ -205,7 +205,7 @@ void write_flight_record(const FlightRecord& record, const std::string& path) {
     for (int c = 0; c < measured_count; ++c) out << ',' << record.outputs(k, c);
     out << '\n';
   }
-  if (!out) throw ConfigError("flight record '" + path + "': write failed");
+  out.commit();
 }
 
 std::vector<std::string> resolve_record_paths(const std::string& spec) {

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/cli/commands.hpp"
 #include "optbench/studies/ma2017/paper_common.hpp"
 #include "optbench/harness/json_io.hpp"
@@ -34,9 +35,9 @@ using heli::Design;
 
 namespace {
 
-std::ofstream open_csv(const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw ConfigError("--out: cannot write '" + path.string() + "'");
+// A CSV built in memory; its `commit()` writes it (core/file_io.hpp).
+TextFile open_csv(const fs::path& path) {
+  TextFile out(path);
   out << std::setprecision(10);
   return out;
 }
@@ -80,6 +81,8 @@ void write_steps(const fs::path& dir, const std::map<std::string, Design>& desig
               << m.peak_cross_heading << "," << cost << "\n";
     }
   }
+  traces.commit();
+  metrics.commit();
 }
 
 void write_recovery(const fs::path& dir, const std::map<std::string, Design>& designs) {
@@ -104,6 +107,8 @@ void write_recovery(const fs::path& dir, const std::map<std::string, Design>& de
            << c.loop(1, i) << "," << c.loop(2, i) << "\n";
     }
   }
+  sv.commit();
+  gap.commit();
 }
 
 void write_margins(const fs::path& dir, const std::map<std::string, Design>& designs) {
@@ -124,6 +129,7 @@ void write_margins(const fs::path& dir, const std::map<std::string, Design>& des
       }
     }
   }
+  out.commit();
 }
 
 void write_flight(const fs::path& dir, const std::map<std::string, Design>& designs,
@@ -151,6 +157,7 @@ void write_flight(const fs::path& dir, const std::map<std::string, Design>& desi
         for (Eigen::Index j = 0; j < log.data.cols(); ++j) trace << (j ? "," : "") << log.data(k, j);
         trace << "\n";
       }
+      trace.commit();
     }
   }
   const heli::flight::FlightConditions c;
@@ -168,13 +175,15 @@ void write_flight(const fs::path& dir, const std::map<std::string, Design>& desi
       {"turbulence_length_vertical_m", c.turbulence_length_vertical},
       {"turbulence_airspeed_m_s", c.turbulence_airspeed},
       {"duration_s", heli::flight::mission_duration(mission)}};
-  open_csv(dir / "flight_conditions.json") << conditions.dump(2) << "\n";
+  write_file_atomically(dir / "flight_conditions.json", conditions.dump(2) + "\n");
   auto waypoints = open_csv(dir / "flight_mission.csv");
   waypoints << "leg,kind,north,east,down,speed_m_s,hover_s,yaw_deg\n";
   for (const auto& leg : mission.legs)
     waypoints << leg.name << "," << (leg.hover ? "hover" : "move") << "," << leg.target(0) << ","
               << leg.target(1) << "," << leg.target(2) << "," << leg.speed << ","
               << leg.hover_seconds << "," << leg.yaw_deg << "\n";
+  waypoints.commit();
+  legs.commit();
 }
 
 struct ConvergenceOptions {
@@ -234,6 +243,7 @@ void write_per_evaluation(const fs::path& dir, const ByOptimizer& by_optimizer, 
                << s.q3 << "\n";
     }
   }
+  per_eval.commit();
 }
 
 // Per iteration, as the paper plots it (with the evaluations that costs).
@@ -254,6 +264,7 @@ void write_per_iteration(const fs::path& dir, const ByOptimizer& by_optimizer) {
                << s.q3 << "," << stats::summarize(e).median << "\n";
     }
   }
+  per_iter.commit();
 }
 
 // Final values per optimiser.
@@ -271,6 +282,7 @@ void write_finals(const fs::path& dir, const ByOptimizer& by_optimizer) {
            << "," << s.sd << "," << s.min << "," << s.max << "," << stats::summarize(it).median
            << "\n";
   }
+  finals.commit();
 }
 
 // Pairwise tests at fixed evaluation budgets and at fixed iteration counts;
@@ -323,6 +335,7 @@ void write_tests(const fs::path& dir, const ByOptimizer& by_optimizer, const std
       return r.trace.iteration_best[static_cast<std::size_t>(at - 1)];
     });
   }
+  tests.commit();
 }
 
 // The best weighting found by any run: the controller of Figs. 9-13.
@@ -335,6 +348,7 @@ void write_best(const fs::path& dir, const std::vector<RunRecord>& records) {
            << best->optimizer_label << "," << best->run << "," << best->result.best_value;
   for (double z : as_std_vector(best->result.best_x)) best_out << "," << z;
   best_out << "\n";
+  best_out.commit();
 }
 
 int write_convergence(const ConvergenceOptions& o) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/stats.hpp"
 
@@ -95,8 +96,7 @@ nlohmann::json monte_carlo_json(const heli::MonteCarloResult& r) {
 }
 
 void write_monte_carlo_csv(const std::string& path, const heli::MonteCarloResult& r) {
-  std::ofstream out(path);
-  if (!out) throw ConfigError("--samples-csv: cannot write '" + path + "'");
+  TextFile out(path);
   out << std::setprecision(17);
   out << "sample,stable_state,F_state,max_real_state,stable_lqg,F_lqg,max_real_lqg\n";
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
@@ -104,6 +104,7 @@ void write_monte_carlo_csv(const std::string& path, const heli::MonteCarloResult
     out << i << "," << s.stable_state << "," << s.cost_state << "," << s.max_real_state << ","
         << s.stable_observer << "," << s.cost_observer << "," << s.max_real_observer << "\n";
   }
+  out.commit();
 }
 
 }  // namespace optbench::cli::paper

@@ -530,7 +530,10 @@ def readme(gaps, js, tilt):
       "`data/fig10_recovery_gap.csv`; `data/margins.csv`; `data/flight_trace_best.csv`, `data/flight_trace_baseline.csv` (10 Hz, noise + gust), "
       "`data/flight_legs.csv`, `data/flight_mission.csv`, `data/flight_conditions.json`; "
       "`data/robustness_*.json`, `data/mc_*.csv`.\n")
-    open(os.path.join(OUT, "README.md"), "w").write("\n".join(md) + "\n")
+    # A with-block closes the file here, so a failed write or close (a full
+    # disk) raises instead of being lost in the garbage collector.
+    with open(os.path.join(OUT, "README.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
 
 
 def main():

@@ -164,19 +164,66 @@ if "$bin" sysid generate --records 1 --duration 20 --out "$work/gen" >/dev/null 
   mkdir -p "$work/model-dir"
   expect 2 "is a folder, not a file" sysid identify --records "$work/gen" --out "$work/model-dir"
   # A model write that fails after the identification prints the model (exit 1):
-  # a folder where the model's temporary file goes passes the early check of
-  # --out (a writable file name) but not the write.
-  mkdir -p "$work/wf-model.json.tmp"
-  "$bin" sysid identify --records "$work/gen" --submodels attitude --budget 100 --lm-iterations 3 \
-    --out "$work/wf-model.json" >"$work/wf.out" 2>"$work/wf.err"
-  status=$?
-  if [[ $status -ne 1 ]] ||
-    ! python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["model_file"] is None and d["write_error"] and d["model"]["parameters"]' "$work/wf.out" ||
-    [[ -e "$work/wf-model.json" ]]; then
-    echo "FAIL: sysid identify with a failing write -> exit $status: $(head -c 300 "$work/wf.err")"
-    failures=$((failures + 1))
+  # a private /dev/full-like node (mknod c 1 7, root only) passes the early
+  # check of --out (a writable character device) but not the write (ENOSPC),
+  # and stays a device.
+  if mknod "$work/wf-full" c 1 7 2>/dev/null; then
+    "$bin" sysid identify --records "$work/gen" --submodels attitude --budget 100 --lm-iterations 3 \
+      --out "$work/wf-full" >"$work/wf.out" 2>"$work/wf.err"
+    status=$?
+    if [[ $status -ne 1 ]] || ! grep -qF "$work/wf-full" "$work/wf.err" ||
+      ! python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["model_file"] is None and "No space left" in d["write_error"] and d["model"]["parameters"]' "$work/wf.out" ||
+      [[ ! -c "$work/wf-full" ]]; then
+      echo "FAIL: sysid identify with a failing write -> exit $status: $(head -c 300 "$work/wf.err")"
+      failures=$((failures + 1))
+    else
+      echo "ok: sysid identify prints the model when the write fails (exit 1)"
+    fi
   else
-    echo "ok: sysid identify prints the model when the write fails (exit 1)"
+    echo "skipped: sysid identify onto a full device (mknod needs root)"
+  fi
+  # Outputs onto special files: a private /dev/null-like node is written in
+  # place, never replaced by a regular file; /dev/full-like writes fail
+  # naming the file (exit 1); a FIFO without a reader is an error, not a wait.
+  mkfifo "$work/lonely-fifo"
+  if mknod "$work/null" c 1 3 2>/dev/null && mknod "$work/full" c 1 7 2>/dev/null; then
+    check_device() {  # DEVICE WANT ARGS...: exit WANT, DEVICE named on failure, still a device
+      local device="$1" want="$2"
+      shift 2
+      timeout 120 "$bin" "$@" >/dev/null 2>"$work/dev.err"
+      local got=$?
+      if [[ $got -ne $want ]] || [[ ! -c "$device" ]] ||
+        { [[ $want -ne 0 ]] && ! grep -qF "'$device'" "$work/dev.err"; }; then
+        echo "FAIL: optbench $* -> exit $got (want $want), $(ls -l "$device"): $(head -c 300 "$work/dev.err")"
+        failures=$((failures + 1))
+      else
+        echo "ok: exit $got onto $(basename "$device"): optbench ${*:1:3}"
+      fi
+    }
+    check_device "$work/null" 0 sysid identify --records "$work/gen" --submodels attitude --budget 50 \
+      --lm-iterations 2 --out "$work/null"
+    check_device "$work/null" 0 optimize --problem sphere --budget 50 --out "$work/null"
+    check_device "$work/full" 1 optimize --problem sphere --budget 50 --out "$work/full"
+    check_device "$work/full" 1 robustness --x 3 3 3 0 0 0 0 0 --samples 20 --samples-csv "$work/full"
+    check_device "$work/full" 1 sysid validate --model "$work/gen/true-model.json" \
+      --records "$work/gen" --trace-out "$work/full"
+    ln -s full "$work/full.json"  # --export wants a .json name: a link to the device
+    check_device "$work/full.json" 1 evaluate --model "$work/gen/true-model.json" --x 3,3,3,0,0,0,0,0 \
+      --export "$work/full.json"
+    "$bin" list >"$work/full" 2>"$work/dev.err"
+    status=$?
+    if [[ $status -ne 1 ]] || ! grep -q "cannot write standard output" "$work/dev.err"; then
+      echo "FAIL: optbench list onto a full device -> exit $status: $(head -c 300 "$work/dev.err")"
+      failures=$((failures + 1))
+    fi
+  else
+    echo "skipped: outputs onto private device nodes (mknod needs root)"
+  fi
+  timeout 20 "$bin" optimize --problem sphere --budget 50 --out "$work/lonely-fifo" >/dev/null 2>"$work/fifo.err"
+  status=$?
+  if [[ $status -ne 1 ]] || ! grep -q "a FIFO without a reader" "$work/fifo.err" || [[ ! -p "$work/lonely-fifo" ]]; then
+    echo "FAIL: optimize --out onto a FIFO without a reader -> exit $status: $(head -c 300 "$work/fifo.err")"
+    failures=$((failures + 1))
   fi
 else
   echo "FAIL: sysid generate: $(head -c 300 "$work/gen.err")"

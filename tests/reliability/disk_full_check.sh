@@ -3,7 +3,10 @@
 # `optbench run` stops with a clear error at the first failed write, that every
 # run file already written is complete and equal to an unconstrained run, that
 # no temporary is left, and that --resume (after making room) completes the
-# suite to the same results. Needs root (mount -t tmpfs); not part of ctest.
+# suite to the same results; then that every other file output (the
+# robustness samples CSV, sysid traces, records and models, the paper's CSVs,
+# optimize --out) fails the same way, naming its file and leaving none.
+# Needs root (mount -t tmpfs); not part of ctest.
 #
 #   tests/reliability/disk_full_check.sh build/release/bin/optbench
 #
@@ -86,6 +89,38 @@ echo "no space at all: exit status $code; message: $(cat "$work/nospace.log")"
 [[ $code -ne 0 ]] || status=1
 grep -q "suite.json" "$work/nospace.log" || { echo "FAIL: error does not name suite.json"; status=1; }
 [[ ! -d "$mnt/out/runs" ]] || { echo "FAIL: runs/ was created"; status=1; }
+umount "$mnt"
+
+# 4. Every other writer on a full disk: exit status 1, the file named, no
+# file and no temporary left (8 KiB of room, each output larger than that).
+"$optbench" sysid generate --records 1 --duration 20 --out "$work/gen" >/dev/null
+mount -t tmpfs -o size=8k tmpfs "$mnt"
+full_write() {  # NAME TARGET ARGS...: the command writing TARGET on the full disk
+  local name="$1" target="$2"
+  shift 2
+  set +e
+  "$optbench" "$@" >/dev/null 2>"$work/writer.log"
+  local code=$?
+  set -e
+  local left
+  left=$(find "$mnt" -type f | wc -l)
+  if [[ $code -ne 1 ]] || ! grep -qF "$target" "$work/writer.log" ||
+    ! grep -q "No space left on device" "$work/writer.log" || [[ $left -ne 0 ]]; then
+    echo "FAIL: $name on a full disk: exit $code, $left files left: $(head -c 300 "$work/writer.log")"
+    status=1
+  else
+    echo "ok: $name on a full disk: exit 1, names $(basename "$target"), nothing left"
+  fi
+  find "$mnt" -mindepth 1 -delete
+}
+full_write "robustness --samples-csv" "$mnt/mc.csv" \
+  robustness --x 3 3 3 0 0 0 0 0 --samples 100 --samples-csv "$mnt/mc.csv"
+full_write "sysid validate --trace-out" "$mnt/trace.csv" \
+  sysid validate --model "$work/gen/true-model.json" --records "$work/gen" --trace-out "$mnt/trace.csv"
+full_write "optimize --out" "$mnt/run.json" \
+  optimize --problem sphere --problem-options '{"dimension": 400}' --budget 20 --out "$mnt/run.json"
+full_write "sysid generate" "$mnt/gen/" sysid generate --records 1 --duration 20 --out "$mnt/gen"
+find "$mnt" -mindepth 1 -delete
 umount "$mnt"
 echo "disk_full_check.sh: $([[ $status -eq 0 ]] && echo passed || echo FAILED)"
 exit $status
