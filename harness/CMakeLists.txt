@@ -18,7 +18,8 @@ add_library(optbench_harness STATIC
   controller_report.cpp
   export_ioh.cpp
   export_coco.cpp
-  plugin.cpp)
+  plugin.cpp
+  elf_check.cpp)
 add_library(optbench::harness ALIAS optbench_harness)
 add_dependencies(optbench_harness optbench_version)
 target_compile_definitions(optbench_harness PRIVATE

@@ -6,6 +6,7 @@
 
 #include "optbench/core/errors.hpp"
 #include "optbench/core/plugin.hpp"
+#include "optbench/harness/elf_check.hpp"
 #include "optbench/optimizers/registry.hpp"
 #include "optbench/problems/registry.hpp"
 
@@ -59,6 +60,7 @@ const LoadedPlugin& load_plugin(const std::filesystem::path& path, const std::st
   std::lock_guard lock(plugins_mutex());
   for (const auto& p : plugins())
     if (p.path == canonical) return p;
+  check_elf_shared_object(field, canonical);  // a truncated file is an error, not SIGBUS
   // RTLD_LOCAL: the plugin's own copies of optbench symbols stay private.
   void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {

@@ -1,6 +1,13 @@
 // The plugin loader: a plugin's entries join the registries and run like
 // built-in ones; a wrong ABI, a library without the entry point, a missing
 // file and a second registration of a name are ConfigErrors naming the field.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include <gtest/gtest.h>
 
 
@@ -66,6 +73,32 @@ TEST(Plugins, NotAPluginMissingFileAndTakenNamesAreConfigErrors) {
     register_optimizer(std::move(again));
   });
   EXPECT_NE(m.find("'de' is already registered (by built-in)"), std::string::npos) << m;
+}
+
+// A copy cut short (a full disk) is a ConfigError from the ELF check, not
+// SIGBUS in the system loader; so is a file that is no ELF file at all.
+TEST(Plugins, TruncatedCopiesAreConfigErrorsNotCrashes) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("optbench-truncated-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(OPTBENCH_TEST_GOOD_PLUGIN, std::ios::binary);
+  const std::string image((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(image.size(), 4096u);
+  const std::size_t sizes[] = {0, 3, 40, 64, 200, 4096, image.size() / 2, image.size() - 1};
+  for (const std::size_t size : sizes) {
+    const auto copy = dir / ("cut-" + std::to_string(size) + ".so");
+    std::ofstream(copy, std::ios::binary).write(image.data(), static_cast<std::streamsize>(size));
+    const std::string m = config_error_of([&] { (void)load_plugin(copy, "--plugin"); });
+    EXPECT_NE(m.find("--plugin: plugin '" + copy.string() + "' is not a loadable shared object"),
+              std::string::npos)
+        << size << " bytes: " << m;
+  }
+  const auto text = dir / "text.so";
+  std::ofstream(text) << "not an ELF file\n";
+  EXPECT_NE(config_error_of([&] { (void)load_plugin(text, "--plugin"); }).find("no ELF magic number"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
