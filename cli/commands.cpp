@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "optbench/core/file_io.hpp"
+
 namespace optbench::cli {
 namespace {
 // Function-local so registrations from any translation unit's static
@@ -57,6 +59,10 @@ int print_result(const nlohmann::json& result, const std::string& field,
   std::cerr << "optbench: error: " << field << ": " << write_error << " (the " << what
             << " is printed above)\n";
   return 1;
+}
+
+CLI::Validator output_name() {
+  return CLI::Validator([](std::string& name) { return output_name_problem(name); }, "");
 }
 
 }  // namespace optbench::cli

@@ -14,6 +14,7 @@
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace optbench::cli {
@@ -58,6 +59,11 @@ CLI::App* add_command_group(CLI::App& app, const std::string& name, const std::s
 // `field` and that the `what` is printed above, and the exit status is 1.
 int print_result(const nlohmann::json& result, const std::string& field,
                  const std::string& write_error, const std::string& what);
+
+// The check of every option naming an output (a file or folder to write):
+// an empty name or one with a control character (a newline) is a usage
+// error (exit 2), never "not given" (core/file_io.hpp output_name_problem).
+[[nodiscard]] CLI::Validator output_name();
 
 struct CommandEntry {
   std::string name;

@@ -136,7 +136,8 @@ void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--model", opts->model, "model file: sets the problem's \"model\" option");
   cmd->add_option("--export", opts->export_file,
                   "write the controller (named gains, closed loop, step metrics, margins, "
-                  "weights) to FILE: .json, .m (MATLAB/Octave) or .py (numpy)");
+                  "weights) to FILE: .json, .m (MATLAB/Octave) or .py (numpy)")
+      ->check(output_name());
   on_chosen(cmd, dispatch, [opts] {
     const nlohmann::json options = parse_json_text("--problem-options", opts->problem_options);
     if (opts->x.empty() && opts->weights.empty())

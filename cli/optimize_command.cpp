@@ -81,7 +81,8 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--seed", opts->seed, "seed of the run's random stream, 0 to 2^64-1");
   cmd->add_option("--out", opts->out,
                   "also write the run as a run file (the format of `optbench run`'s "
-                  "DIR/runs/.../run-NNNN.json, with its convergence trace)");
+                  "DIR/runs/.../run-NNNN.json, with its convergence trace)")
+      ->check(output_name());
   on_chosen(cmd, dispatch, [opts] {
     constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 40;
     const auto budget = parse_unsigned("--budget", opts->budget, 1, kMaxCount);

@@ -64,7 +64,7 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   CLI::App* const cmd = cmd_and_options.first;
   const auto opts = cmd_and_options.second;
   cmd->add_option("suite", opts->suite, "suite file (see harness/README.md)")->required();
-  cmd->add_option("--out", opts->out, "results directory")->required();
+  cmd->add_option("--out", opts->out, "results directory")->required()->check(output_name());
   // A named range: CLI::NonNegativeNumber's message would print the upper
   // end as all 309 digits of the largest double.
   cmd->add_option("--threads", opts->threads,
@@ -78,19 +78,19 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--only", opts->only,
                   "run only PROBLEM, PROBLEM/OPTIMIZER or PROBLEM/OPTIMIZER/RUN (repeatable); "
                   "a single run gives the same result as within the whole suite");
-  cmd->add_option("--shard", opts->shard,
+  CLI::Option* const shard = cmd->add_option("--shard", opts->shard,
                   "I/N: run only shard I of N (1-based: 1..N, e.g. $SLURM_ARRAY_TASK_ID of "
                   "--array=1-N); the N shards may write into one DIR at the same time");
   cmd->add_flag("--rank0-idle", opts->rank0_idle,
                 "under MPI: rank 0 only hands out jobs and writes files (for many ranks)");
-  on_chosen(cmd, dispatch, [opts] {
+  on_chosen(cmd, dispatch, [opts, shard] {
     RunnerOptions options;
     options.threads = opts->threads;
     options.resume = opts->resume;
     options.quiet = opts->quiet;
     options.only = opts->only;
     options.handle_sigint = true;
-    if (!opts->shard.empty()) options.shard = parse_shard(opts->shard);
+    if (shard->count() > 0) options.shard = parse_shard(opts->shard);  // '' too: an error
     if (mpi_launch_size() > 1) {
 #ifdef OPTBENCH_HAVE_MPI
       MpiOptions mpi;

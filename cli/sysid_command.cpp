@@ -377,7 +377,7 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   CLI::App* const gen = gen_and_options.first;
   const auto g = gen_and_options.second;
   gen->add_option("--model", g->model_file, "heli model file (default: built-in Mettler R-50)");
-  gen->add_option("--out", g->out_dir, "output directory")->required();
+  gen->add_option("--out", g->out_dir, "output directory")->required()->check(output_name());
   gen->add_option("--records", g->generator.records, "number of records (1..20)");
   gen->add_option("--duration", g->generator.duration, "seconds per record (>= 10)");
   gen->add_option("--seed", g->generator.seed, "seed")->check(seed_validator("--seed"));
@@ -393,7 +393,9 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   CLI::App* const id = id_and_options.first;
   const auto i = id_and_options.second;
   add_records_option(id, i->records);
-  id->add_option("--out", i->out_model, "model file to write (heli format)")->required();
+  id->add_option("--out", i->out_model, "model file to write (heli format)")
+      ->required()
+      ->check(output_name());
   id->add_option("--prior", i->prior_file, "model file for parameters not identified");
   add_true_model_option(id, i->true_model_file);
   id->add_option("--submodels", i->submodels, "comma-separated: attitude,velocity,heave-yaw");
@@ -414,7 +416,8 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   val->add_option("--model", v->model_file, "heli model file")->required();
   add_records_option(val, v->records);
   add_true_model_option(val, v->true_model_file);
-  val->add_option("--trace-out", v->trace_out, "CSV of measured vs model phi, theta, r (first record)");
+  val->add_option("--trace-out", v->trace_out, "CSV of measured vs model phi, theta, r (first record)")
+      ->check(output_name());
   add_passes_option(val, v->passes);
 }
 

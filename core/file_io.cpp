@@ -160,13 +160,18 @@ void write_file_atomically(const std::filesystem::path& output, std::string_view
   }
 }
 
-void check_writable(const std::string& field, const std::filesystem::path& path) {
-  const std::string name = path.string();
-  if (name.empty()) throw ConfigError(field + ": an empty file name");
+std::string output_name_problem(const std::string& name) {
+  if (name.empty()) return "an empty name";
   for (const char c : name)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      throw ConfigError(field + ": the file name '" + printable(name) +
-                        "' has a control character");
+      return "the name '" + printable(name) + "' has a control character";
+  return {};
+}
+
+void check_writable(const std::string& field, const std::filesystem::path& path) {
+  const std::string name = path.string();
+  if (const std::string problem = output_name_problem(name); !problem.empty())
+    throw ConfigError(field + ": " + problem);
   const OutputPlan plan = plan_output(path);
   if (plan.kind == OutputKind::refused) refuse(field, path, plan.why);
   if (plan.kind == OutputKind::in_place) {

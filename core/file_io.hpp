@@ -60,6 +60,11 @@ class TextFile : public std::ostringstream {
 // is removed, a character device or FIFO written in place is left alone.
 void remove_written_output(const std::filesystem::path& path);
 
+// What is wrong with `name` as the name of an output (a file or folder to
+// write): "" when nothing; otherwise "an empty name" or that it has a
+// control character (a newline, a tab), quoted with those as \xNN.
+std::string output_name_problem(const std::string& name);
+
 // Fails before any work when a file at `path` could not be written: an empty
 // name, a control character in it, a missing or unwritable folder (probed by
 // creating and removing a temporary sibling), a target of a refused kind.

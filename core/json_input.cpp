@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 
 namespace optbench {
 
@@ -59,6 +60,7 @@ nlohmann::json parse_json_text(const std::string& field, const std::string& text
 
 std::string read_text_file(const std::string& field, const std::filesystem::path& path,
                            std::size_t max_bytes) {
+  check_readable_kind(field, path);  // a FIFO without a writer would block the open
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(field + ": cannot open '" + path.string() + "'");
   std::string text;

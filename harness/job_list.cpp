@@ -12,6 +12,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -148,6 +149,7 @@ class Progress {
 };
 
 std::string read_text(const fs::path& path) {
+  check_readable_kind("results directory", path);  // a FIFO would block the open
   std::ifstream in(path);
   std::stringstream buffer;
   buffer << in.rdbuf();
@@ -252,24 +254,31 @@ std::vector<Job> shard_jobs(std::vector<Job> jobs, const Shard& shard) {
   return jobs;
 }
 
+namespace {
+
+// A shard number as written by a job array: decimal digits only, no sign,
+// no spaces, no leading zero, at most 7 digits; -1 otherwise.
+int shard_number(std::string_view text) {
+  if (text.empty() || text.size() > 7 || text.front() == '0') return -1;
+  int value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return -1;
+    value = value * 10 + (c - '0');
+  }
+  return value;
+}
+
+}  // namespace
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  int index = 0, count = 0;
-  bool ok = slash != std::string::npos && slash > 0 && slash + 1 < text.size();
-  if (ok) {
-    try {
-      std::size_t used = 0;
-      index = std::stoi(text.substr(0, slash), &used);
-      ok = used == slash;
-      const std::string rest = text.substr(slash + 1);
-      count = std::stoi(rest, &used);
-      ok = ok && used == rest.size();
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
+  const int index = slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(0, slash));
+  const int count = slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(slash + 1));
+  const bool ok = index >= 0 && count >= 0;
   if (!ok || count < 1 || count > 1000000)
-    throw ConfigError("--shard = '" + text + "' must be I/N with 1 <= I <= N (1-based, e.g. 1/4)");
+    throw ConfigError("--shard = '" + text +
+                      "' must be I/N with 1 <= I <= N, both plain decimal numbers (no sign, "
+                      "space or leading zero; 1-based, e.g. 1/4)");
   if (index < 1 || index > count)
     throw ConfigError("--shard = '" + text + "': I must be in [1, " + std::to_string(count) +
                       "] (shards count from 1, like Slurm's --array=1-" + std::to_string(count) +

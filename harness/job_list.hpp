@@ -46,7 +46,9 @@ std::vector<Job> suite_jobs(const Suite& suite, const std::vector<std::string>& 
 // task of a job array computes the same one, and a suite's problems, whose
 // costs differ, are spread over all shards.
 std::vector<Job> shard_jobs(std::vector<Job> jobs, const Shard& shard);
-// "I/N" with 1 <= I <= N (SLURM_ARRAY_TASK_ID of --array=1-N); ConfigError otherwise.
+// "I/N" with 1 <= I <= N <= 1000000 (SLURM_ARRAY_TASK_ID of --array=1-N), both
+// decimal digits only (no sign, space or leading zero); ConfigError otherwise
+// (also for "").
 Shard parse_shard(const std::string& text);
 
 // What DIR holds for one job.

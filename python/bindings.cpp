@@ -900,11 +900,11 @@ py::dict read_results(const std::string& dir) {
   std::vector<std::string> skipped;
   std::vector<RunRecord> failed;
   const auto records = read_all_run_records(path, &skipped, &failed);
-  std::ifstream in(path / "suite.json");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  // The CLI's reader and limits (core/json_input.hpp): a corrupt file is a
+  // ConfigError naming it, not nlohmann's bare message.
+  const std::string suite_field = "suite file '" + (path / "suite.json").string() + "'";
   py::dict out;
-  out["suite"] = from_json(json::parse(buffer.str()));
+  out["suite"] = from_json(parse_json_text(suite_field, read_text_file(suite_field, path / "suite.json")));
   py::list runs;
   std::vector<std::string> c_id, c_problem, c_optimizer;
   std::vector<std::int64_t> c_run, c_evaluation;

@@ -188,6 +188,7 @@ FlightRecord parse_flight_record(const std::string& text, const std::string& ori
 }
 
 FlightRecord read_flight_record(const std::string& path) {
+  check_readable_kind("flight record", path);  // a FIFO without a writer would block the open
   std::ifstream in(path);
   if (!in) throw ConfigError("flight record '" + path + "' cannot be opened");
   return parse_flight_stream(in, path);

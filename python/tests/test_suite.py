@@ -72,6 +72,21 @@ def test_resume_and_mismatched_directory(cli_results):
     assert only["selected"] == 3 and only["completed"] == 3
 
 
+def test_load_results_names_a_corrupt_suite_file(tmp_path):
+    # The CLI's reader and limits: a ConfigError naming the file, not
+    # nlohmann's bare message.
+    directory = tmp_path / "corrupt"
+    (directory / "runs").mkdir(parents=True)
+    (directory / "suite.json").write_text('{"name": "x", "runs": ')
+    with pytest.raises(optbench.ConfigError) as error:
+        optbench.load_results(directory)
+    assert str(directory / "suite.json") in str(error.value)
+    assert "not valid JSON" in str(error.value)
+    (directory / "suite.json").write_text("[" * 1000 + "]" * 1000)
+    with pytest.raises(optbench.ConfigError, match="nested deeper"):
+        optbench.load_results(directory)
+
+
 def test_load_results_matches_the_csv_export(cli_results, cli):
     directory = cli_results / "cli"
     results = optbench.load_results(directory)

@@ -390,7 +390,7 @@ void add_paper_command(CLI::App& app, Dispatch& dispatch) {
       ->expected(1, 8);
   figures->add_option("--rho", fo->rho, "Kalman weight of the LQG/LTR controller");
   figures->add_option("--seed", fo->seed, "seed of the flight test's noise and gusts");
-  figures->add_option("--out", fo->out, "output folder");
+  figures->add_option("--out", fo->out, "output folder")->check(output_name());
   on_chosen(figures, dispatch, [fo] {
     const heli::Model model = paper::load_model_or_default(fo->model_file);
     paper::check_rho(fo->rho);
@@ -415,7 +415,7 @@ void add_paper_command(CLI::App& app, Dispatch& dispatch) {
   CLI::App* const conv = conv_and_options.first;
   const auto co = conv_and_options.second;
   conv->add_option("--runs", co->runs, "results directory of `optbench run`")->required();
-  conv->add_option("--out", co->out, "output folder");
+  conv->add_option("--out", co->out, "output folder")->check(output_name());
   on_chosen(conv, dispatch, [co] { return write_convergence(*co); });
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/cli/commands.hpp"
 #include "optbench/studies/ma2017/paper_common.hpp"
 #include "optbench/harness/stats.hpp"
@@ -46,11 +47,13 @@ void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--samples", opts->samples, "Monte Carlo samples");
   cmd->add_option("--spread", opts->spread, "each parameter scaled by 1 + U(-spread, spread)");
   cmd->add_option("--seed", opts->seed, "seed of the perturbation draws");
-  cmd->add_option("--samples-csv", opts->samples_csv, "also write one CSV row per sample here");
+  cmd->add_option("--samples-csv", opts->samples_csv, "also write one CSV row per sample here")
+      ->check(output_name());
   on_chosen(cmd, dispatch, [opts] {
     const heli::Model model = paper::load_model_or_default(opts->model_file);
     const auto z = paper::decision_vector("--x", opts->z);
     paper::check_rho(opts->rho);
+    if (!opts->samples_csv.empty()) check_writable("--samples-csv", opts->samples_csv);  // before the work
     const heli::Design design = heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
     const heli::MonteCarloResult mc =
         heli::monte_carlo(model, design, opts->samples, opts->spread, opts->seed);

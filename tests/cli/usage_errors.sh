@@ -58,6 +58,28 @@ expect 2 "--best" paper figures --best 0x3 3 3 0 0 0 0 0 --baseline 3 3 3 0 0 0 
 mkdir -p "$work/rec"
 expect 2 "--out" sysid identify --records "$work/rec" --out /nonexistent/x.json
 
+# Output names: empty or with a control character is a usage error, never
+# "not given"; a shard is I/N in plain decimal numbers; inputs that are
+# FIFOs are refused, not waited on.
+printf '{"name": "s", "master_seed": 1, "runs": 1, "budget": {"evaluations": 20}, "problems": [{"name": "sphere", "options": {"dimension": 2}}], "optimizers": [{"name": "de"}]}' >"$work/small.json"
+expect 2 "--out: an empty name" run "$work/small.json" --out ''
+expect 2 "--out: the name '$work/a\x0ab' has a control character" run "$work/small.json" --out "$work/a"$'\n'"b"
+expect 2 "--out: an empty name" optimize --problem sphere --budget 10 --out ''
+expect 2 "has a control character" optimize --problem sphere --budget 10 --out "$work/x"$'\t'".json"
+expect 2 "--samples-csv: an empty name" robustness --x 3 3 3 0 0 0 0 0 --samples 2 --samples-csv ''
+expect 2 "--trace-out: an empty name" sysid validate --model m.json --records "$work" --trace-out ''
+expect 2 "--export: an empty name" evaluate --x 3,3,3,0,0,0,0,0 --export ''
+expect 2 "--out: an empty name" sysid identify --records "$work" --out ''
+expect 2 "--out: an empty name" sysid generate --out ''
+expect 2 "--out: an empty name" paper convergence --runs "$work" --out ''
+for shard in '' ' 1/3' '1/3 ' '+1/3' '01/03' '1/03' '0/3'; do
+  expect 2 "--shard = '$shard'" run "$work/small.json" --out "$work/shard" --quiet --shard "$shard"
+done
+[[ ! -e "$work/shard/runs" ]] || { echo "FAIL: a refused --shard ran runs"; failures=$((failures + 1)); }
+mkfifo "$work/suite-fifo" "$work/model-fifo"
+expect 2 "is a FIFO, not a regular file" run "$work/suite-fifo" --out "$work/fifo-out"
+expect 2 "is a FIFO, not a regular file" evaluate --model "$work/model-fifo" --x 1,1,1,1,1,1,1,1
+
 # robustness --x: 8 words or one comma list, the same design.
 "$bin" robustness --x 3 3 3 0 0 0 0 0 --samples 3 >"$work/rob1.json" 2>"$work/rob1.err" &&
   "$bin" robustness --x 3,3,3,0,0,0,0,0 --samples 3 >"$work/rob2.json" 2>>"$work/rob1.err" &&

@@ -164,7 +164,7 @@ TEST(FileIo, LinkToARegularFileKeepsTheLink) {
 TEST(FileIo, OutputNamesMustBePrintableAndNonEmpty) {
   const ScratchDir dir(scratch_name("names"));
   fs::create_directories(dir.path());
-  EXPECT_NE(config_error_of([] { check_writable("--out", ""); }).find("--out: an empty file name"),
+  EXPECT_NE(config_error_of([] { check_writable("--out", ""); }).find("--out: an empty name"),
             std::string::npos);
   const std::string newline = config_error_of([&] { check_writable("--out", dir / "a\nb.json"); });
   EXPECT_NE(newline.find("a\\x0ab.json' has a control character"), std::string::npos) << newline;

@@ -75,7 +75,10 @@ TEST(Shards, ParseIsOneBasedAndValidated) {
   const Shard s = parse_shard("2/5");
   EXPECT_EQ(s.index, 1);
   EXPECT_EQ(s.count, 5);
-  for (const char* bad : {"0/3", "4/3", "3", "a/3", "1/0", "1/3x", "/3", "1/"}) {
+  EXPECT_EQ(parse_shard("1000000/1000000").index, 999999);
+  // One strict rule: plain decimal numbers, no sign, space or leading zero.
+  for (const char* bad : {"0/3", "4/3", "3", "a/3", "1/0", "1/3x", "/3", "1/", "", " 1/3", "1/3 ",
+                          "+1/3", "01/03", "1/03", "-1/3", "1 /3", "1/1000001", "1//3"}) {
     try {
       parse_shard(bad);
       ADD_FAILURE() << bad;
