@@ -23,6 +23,7 @@
 #include "optbench/core/callbacks.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/core/evaluator.hpp"
+#include "optbench/core/json_input.hpp"
 #include "optbench/core/optimizer.hpp"
 #include "optbench/core/parameters.hpp"
 #include "optbench/harness/atomic_file.hpp"
@@ -904,7 +905,8 @@ py::dict read_results(const std::string& dir) {
   // ConfigError naming it, not nlohmann's bare message.
   const std::string suite_field = "suite file '" + (path / "suite.json").string() + "'";
   py::dict out;
-  out["suite"] = from_json(parse_json_text(suite_field, read_text_file(suite_field, path / "suite.json")));
+  out["suite"] =
+      from_json(parse_json_text(suite_field, read_text_file(suite_field, path / "suite.json")));
   py::list runs;
   std::vector<std::string> c_id, c_problem, c_optimizer;
   std::vector<std::int64_t> c_run, c_evaluation;
