@@ -14,6 +14,7 @@
 
 #include "optbench/cli/commands.hpp"
 #include "optbench/core/errors.hpp"
+#include "optbench/core/file_io.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/version.hpp"
 #include "optbench/problems/helicopter/controller_export.hpp"
@@ -53,11 +54,7 @@ void export_controller(const std::string& problem, const nlohmann::json& details
     text = heli::controller_to_python(controller);
   else
     throw ConfigError("--export = '" + path + "': the file name must end in .json, .m or .py");
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw ConfigError("--export = '" + path + "': cannot write the file");
-  out << text;
-  out.flush();
-  if (!out) throw ConfigError("--export = '" + path + "': writing failed");
+  write_file_atomically(path, text);
 }
 
 Vector parse_list(const std::string& field, const std::string& text) {
@@ -139,7 +136,8 @@ void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--model", opts->model, "model file: sets the problem's \"model\" option");
   cmd->add_option("--export", opts->export_file,
                   "write the controller (named gains, closed loop, step metrics, margins, "
-                  "weights) to FILE: .json, .m (MATLAB/Octave) or .py (numpy)");
+                  "weights) to FILE: .json, .m (MATLAB/Octave) or .py (numpy)")
+      ->check(output_name());
   on_chosen(cmd, dispatch, [opts] {
     const nlohmann::json options = parse_json_text("--problem-options", opts->problem_options);
     if (opts->x.empty() && opts->weights.empty())

@@ -1,6 +1,9 @@
 // optbench: benchmark optimisation algorithms in parallel. The main() of every
 // optbench executable: it adds the commands linked into it (commands.hpp) and
 // names itself after its file (optbench, or a study's optbench-ma2017).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <functional>
@@ -13,6 +16,20 @@
 #include "optbench/cli/commands.hpp"
 #include "optbench/harness/plugin.hpp"
 #include "optbench/harness/version.hpp"
+
+namespace {
+
+// Standard output is an output like any file: a failed write (stdout on a
+// full disk or /dev/full) is an error of the command, exit status 1.
+int with_stdout_checked(const std::string& program, int status) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return status;
+  std::cerr << program << ": failed: cannot write standard output: " << std::strerror(errno) << "\n";
+  return status != 0 ? status : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const std::string program =
@@ -53,7 +70,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& plugin : plugins) (void)optbench::load_plugin(plugin, "--plugin");
-    return dispatch.action ? dispatch.action() : 0;
+    return with_stdout_checked(program, dispatch.action ? dispatch.action() : 0);
   } catch (const optbench::ConfigError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
