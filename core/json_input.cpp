@@ -1,5 +1,6 @@
 #include "optbench/core/json_input.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <vector>
@@ -10,9 +11,59 @@
 
 namespace optbench {
 
+namespace {
+// Length of the well-formed UTF-8 sequence starting at s[i] within s[0, end),
+// 0 when there is none (Unicode 15, table 3-7).
+std::size_t utf8_sequence_length(const std::string& s, std::size_t i, std::size_t end) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char lead = byte(i);
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) length = 2;
+  else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > end) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return length;
+}
+}  // namespace
+
 std::string shorten_for_message(const std::string& text, std::size_t max_chars) {
-  if (text.size() <= max_chars) return text;
-  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " bytes)";
+  const std::size_t end = std::min(text.size(), max_chars);
+  std::string out;
+  out.reserve(end);
+  for (std::size_t i = 0; i < end;) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    const std::size_t length = c >= 0x80 ? utf8_sequence_length(text, i, end) : 0;
+    if (length > 0) {
+      out.append(text, i, length);
+      i += length;
+      continue;
+    }
+    static constexpr char hex[] = "0123456789abcdef";
+    out += "\\x";
+    out += hex[c >> 4];
+    out += hex[c & 0xF];
+    ++i;
+  }
+  if (text.size() > max_chars) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
 }
 
 nlohmann::json parse_json_text(const std::string& field, const std::string& text) {

@@ -17,7 +17,10 @@ namespace optbench {
 inline constexpr int kMaxJsonDepth = 128;
 inline constexpr std::size_t kMaxJsonBytes = std::size_t{16} << 20;  // 16 MiB
 
-// `text` cut to at most `max_chars` characters, "... (N bytes)" appended when cut.
+// `text` cut to at most `max_chars` bytes, "... (N bytes)" appended when cut,
+// with every byte that is not printable UTF-8 (control characters, DEL,
+// ill-formed or cut sequences) written as \xNN: messages quoting untrusted
+// bytes stay valid UTF-8, so they can be printed and stored in JSON.
 [[nodiscard]] std::string shorten_for_message(const std::string& text, std::size_t max_chars = 80);
 
 // Parses `text` as JSON; ConfigError "<field> is not valid JSON: ..." otherwise,

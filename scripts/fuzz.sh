@@ -19,7 +19,7 @@ cd "$(dirname "$0")/.."
 build_dir=${OPTBENCH_FUZZ_DIR:-build/fuzz}
 seconds=${OPTBENCH_FUZZ_SECONDS:-60}
 jobs=${OPTBENCH_JOBS:-$(nproc)}
-all_targets=(suite_file model_file flight_record cli_values parameters cli_lists)
+all_targets=(suite_file model_file flight_record cli_values parameters cli_lists command_reply)
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=("${all_targets[@]}")
 

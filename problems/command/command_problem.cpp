@@ -18,7 +18,9 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/json_input.hpp"
 #include "optbench/core/parameters.hpp"
+#include "optbench/problems/command/reply.hpp"
 
 extern char** environ;
 
@@ -27,7 +29,6 @@ namespace optbench::command {
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr const char* protocol_name = "optbench-command/1";
-constexpr std::size_t max_reply_bytes = 64u << 20;
 
 enum class Fault { crashed, hung, garbled };
 
@@ -151,8 +152,9 @@ struct CommandProblem::Child {
         pending.erase(0, end + 1);
         return line;
       }
-      if (pending.size() > max_reply_bytes)
-        throw ChildFault{Fault::garbled, "reply line longer than 64 MiB"};
+      if (pending.size() > kMaxJsonBytes)
+        throw ChildFault{Fault::garbled, "reply line longer than " +
+                                             std::to_string(kMaxJsonBytes) + " bytes"};
       pollfd p{fd, POLLIN, 0};
       const int left = milliseconds_left(deadline);
       const int ready = left > 0 ? ::poll(&p, 1, left) : 0;
@@ -254,29 +256,10 @@ void CommandProblem::request(Child& child, const Population& xs, Eigen::Index fi
                                              std::chrono::duration<double>(allowance));
     child.send_line(line, deadline);
     const std::string reply_text = child.read_line(deadline);
-    json reply;
     try {
-      reply = json::parse(reply_text);
-    } catch (const json::exception&) {
-      throw ChildFault{Fault::garbled, "reply is not JSON: " + reply_text.substr(0, 80)};
-    }
-    if (!reply.is_object() || !reply.contains("id") || !reply.contains("f"))
-      throw ChildFault{Fault::garbled, "reply lacks \"id\" or \"f\": " + reply_text.substr(0, 80)};
-    if (!reply.at("id").is_number_integer() || reply.at("id").get<std::int64_t>() != id)
-      throw ChildFault{Fault::garbled, "reply id " + reply.at("id").dump() + " for request " +
-                                           std::to_string(id)};
-    const json& f = reply.at("f");
-    if (!f.is_array() || static_cast<Eigen::Index>(f.size()) != count)
-      throw ChildFault{Fault::garbled, "reply has " + (f.is_array() ? std::to_string(f.size()) : f.dump()) +
-                                           " values for " + std::to_string(count) + " candidates"};
-    for (Eigen::Index i = 0; i < count; ++i) {
-      const json& v = f.at(static_cast<std::size_t>(i));
-      if (v.is_null())
-        values(i) = std::numeric_limits<double>::quiet_NaN();  // the program says: failed
-      else if (v.is_number())
-        values(i) = v.get<double>();
-      else
-        throw ChildFault{Fault::garbled, "value " + std::to_string(i) + " is " + v.dump()};
+      read_reply(reply_text, id, count, values);
+    } catch (const ConfigError& e) {
+      throw ChildFault{Fault::garbled, e.what()};
     }
   } catch (const ChildFault& fault) {
     child.kill_now();

@@ -1,2 +1,2 @@
 optbench_test(core_tests LINK optbench_optimizers optbench_problems
-  SOURCES rng_test.cpp parameters_test.cpp evaluator_test.cpp)
+  SOURCES rng_test.cpp parameters_test.cpp evaluator_test.cpp json_input_test.cpp)

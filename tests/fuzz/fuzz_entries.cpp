@@ -13,6 +13,7 @@
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/suite.hpp"
 #include "optbench/optimizers/registry.hpp"
+#include "optbench/problems/command/reply.hpp"
 #include "optbench/problems/helicopter/model.hpp"
 #include "optbench/problems/registry.hpp"
 #include "optbench/problems/sysid/flight_record.hpp"
@@ -117,13 +118,26 @@ void cli_lists(std::string_view bytes) {
   });
 }
 
+// One reply line of an external program (command problem) to request 1 with
+// two candidates. Its error message quotes the reply: it must be valid UTF-8
+// (storable in a run file's JSON) whatever the bytes were.
+void command_reply(std::string_view bytes) {
+  try {
+    Eigen::VectorXd values(2);
+    command::read_reply(std::string(bytes), 1, 2, values);
+  } catch (const ConfigError& e) {
+    (void)nlohmann::json(std::string(e.what())).dump();  // type_error 316 escapes on bad UTF-8
+  }
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {{"suite_file", &suite_file},
                                           {"model_file", &model_file},
                                           {"flight_record", &flight_record},
                                           {"cli_values", &cli_values},
                                           {"parameters", &parameters},
-                                          {"cli_lists", &cli_lists}};
+                                          {"cli_lists", &cli_lists},
+                                          {"command_reply", &command_reply}};
   return all;
 }
 

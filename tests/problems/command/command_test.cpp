@@ -154,7 +154,7 @@ TEST(CommandProblem, GarbledAndWrongIdRepliesAreFailures) {
     (void)garbled.evaluate(Eigen::Vector3d(0.0, 0.9, 0.0));
     ADD_FAILURE() << "no error";
   } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("not JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
   EXPECT_EQ(garbled.failures().garbled, 1);
   EXPECT_EQ(garbled.evaluate(Eigen::Vector3d(0.0, 0.1, 0.0)), 0.1 * 0.1);
