@@ -18,4 +18,12 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The run cannot go on (an external objective that cannot be started, or
+// keeps failing): not a penalised candidate. The evaluator lets it through,
+// so the run ends with this error (a failed run, a non-zero exit status).
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace optbench

@@ -12,6 +12,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "optbench/core/errors.hpp"
+
 namespace optbench {
 
 const char* to_string(StopReason reason) {
@@ -58,6 +60,8 @@ void evaluate_guarded(Eigen::Index i, Eigen::VectorXd& values, FailureNote& fail
                       Evaluate&& evaluate) {
   try {
     values(i) = evaluate();
+  } catch (const RunError&) {
+    throw;  // ends the run (core/errors.hpp)
   } catch (const std::exception& e) {
     values(i) = std::numeric_limits<double>::quiet_NaN();
     failures.note(i, NotedFailure::exception, std::string("exception: ") + e.what());
@@ -77,6 +81,8 @@ void Evaluator::evaluate_range(const Population& candidates, Eigen::Index first,
   }
   try {
     problem_.evaluate_batch(candidates, first, count, values);
+  } catch (const RunError&) {
+    throw;
   } catch (...) {
     // The batch path failed somewhere: redo point by point so that only the
     // failing candidates are penalised.

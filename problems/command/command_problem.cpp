@@ -4,15 +4,19 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +24,7 @@
 #include "optbench/core/errors.hpp"
 #include "optbench/core/json_input.hpp"
 #include "optbench/core/parameters.hpp"
+#include "optbench/problems/command/process_tree.hpp"
 #include "optbench/problems/command/reply.hpp"
 
 extern char** environ;
@@ -37,19 +42,33 @@ struct ChildFault {
   std::string what;
 };
 
-int milliseconds_left(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  if (left.count() <= 0) return 0;
-  return static_cast<int>(std::min<long long>(left.count(), std::numeric_limits<int>::max()));
+// How long one poll may wait: until the deadline, rounded up (a time limit
+// is a lower bound: the caller declares a hang only once the steady clock has
+// passed the deadline), and at most `slice_ms`, so that the program's own
+// exit is noticed while a child it left behind still holds the socket.
+constexpr int slice_ms = 20;
+int poll_milliseconds(Clock::time_point deadline) {
+  const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now());
+  return static_cast<int>(std::clamp<long long>(left.count(), 0, slice_ms));
+}
+
+std::string exit_text(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended";
 }
 }  // namespace
 
-// One program: its process (group) id and our end of the socket pair that is
-// its stdin and stdout. pid < 0: not running.
+// One program: its process id (also its session and process group) and our
+// end of the socket pair that is its stdin and stdout. pid < 0: not running.
 struct CommandProblem::Child {
   pid_t pid = -1;
   int fd = -1;
-  std::string pending;  // bytes read after the last complete line
+  ino_t socket_inode = 0;  // the program's end of the pair (found in /proc by it)
+  bool ended = false;      // the program exited (a zombie until kill_now reaps it)
+  int end_status = 0;      // its wait status, once ended
+  std::int64_t replies = 0;  // valid replies since this start
+  std::string pending;     // bytes read after the last complete line
 
   [[nodiscard]] bool running() const { return pid > 0; }
 
@@ -57,13 +76,16 @@ struct CommandProblem::Child {
     int sv[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
       throw NumericalError(std::string("command: socketpair failed: ") + std::strerror(errno));
+    struct stat program_end {};
+    socket_inode = ::fstat(sv[1], &program_end) == 0 ? program_end.st_ino : 0;
     posix_spawn_file_actions_t actions;
     posix_spawnattr_t attributes;
     posix_spawn_file_actions_init(&actions);
     posix_spawnattr_init(&attributes);
     // The child's stdin and stdout are its end of the pair (dup2 clears
-    // close-on-exec); ours is closed on exec. Its own process group, so a
-    // kill reaches what the shell started; default SIGPIPE, empty mask.
+    // close-on-exec); ours is closed on exec. Its own session (so also its
+    // own process group), so a kill reaches what the shell started; default
+    // SIGPIPE, empty mask.
     posix_spawn_file_actions_adddup2(&actions, sv[1], STDIN_FILENO);
     posix_spawn_file_actions_adddup2(&actions, sv[1], STDOUT_FILENO);
     sigset_t none, pipe_default;
@@ -72,9 +94,13 @@ struct CommandProblem::Child {
     sigaddset(&pipe_default, SIGPIPE);
     posix_spawnattr_setsigmask(&attributes, &none);
     posix_spawnattr_setsigdefault(&attributes, &pipe_default);
+#ifdef POSIX_SPAWN_SETSID
+    const short own_group = POSIX_SPAWN_SETSID;
+#else
     posix_spawnattr_setpgroup(&attributes, 0);
-    posix_spawnattr_setflags(&attributes, static_cast<short>(POSIX_SPAWN_SETPGROUP |
-                                                             POSIX_SPAWN_SETSIGMASK |
+    const short own_group = POSIX_SPAWN_SETPGROUP;
+#endif
+    posix_spawnattr_setflags(&attributes, static_cast<short>(own_group | POSIX_SPAWN_SETSIGMASK |
                                                              POSIX_SPAWN_SETSIGDEF));
     std::string shell = "/bin/sh", dash_c = "-c", line = command;
     char* argv[] = {shell.data(), dash_c.data(), line.data(), nullptr};
@@ -89,51 +115,68 @@ struct CommandProblem::Child {
     }
     pid = spawned;
     fd = sv[0];
+    ended = false;
+    end_status = 0;
+    replies = 0;
     pending.clear();
   }
 
-  // Ends the program at once (SIGKILL to its group) and reaps it.
-  void kill_now() {
+  // Whether the program itself has exited; leaves it a zombie (WNOWAIT), so
+  // its pid, session and group cannot be reused before kill_now.
+  bool program_ended() {
+    if (ended) return true;
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+        info.si_pid == pid) {
+      ended = true;
+      end_status = info.si_code == CLD_EXITED ? W_EXITCODE(info.si_status, 0) : info.si_status;
+    }
+    return ended;
+  }
+
+  // Ends the program and everything it started at once (SIGKILL) and reaps it.
+  void kill_now(const std::vector<ProcessId>& known = {}) {
     if (fd >= 0) ::close(fd);
     fd = -1;
     if (pid > 0) {
-      ::kill(-pid, SIGKILL);
-      ::kill(pid, SIGKILL);
+      kill_program_processes(pid, socket_inode, known);
       int status = 0;
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }
+      end_status = status;
     }
+    ended = true;
     pid = -1;
     pending.clear();
   }
 
-  // End of input for the program, a short grace period, then SIGKILL.
+  // End of input for the program, a short grace period for it to exit, then
+  // SIGKILL to it and to everything it left behind.
   void stop_gracefully() {
     if (pid <= 0) return;
+    const auto started = program_processes(pid, socket_inode);  // before they lose their parent
     ::shutdown(fd, SHUT_WR);
     const auto deadline = Clock::now() + std::chrono::milliseconds(500);
-    int status = 0;
-    while (Clock::now() < deadline) {
-      const pid_t done = ::waitpid(pid, &status, WNOHANG);
-      if (done == pid || (done < 0 && errno != EINTR)) {
-        ::kill(-pid, SIGKILL);  // whatever the shell left behind in the group
-        ::close(fd);
-        fd = -1;
-        pid = -1;
-        return;
-      }
+    while (Clock::now() < deadline && !program_ended())
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    kill_now();
+    kill_now(started);
+  }
+
+  [[noreturn]] void throw_ended() const {
+    throw ChildFault{Fault::crashed, "the program " + exit_text(end_status) + " without a reply"};
   }
 
   void send_line(const std::string& line, Clock::time_point deadline) {
     std::size_t sent = 0;
     while (sent < line.size()) {
+      if (program_ended()) throw_ended();
       pollfd p{fd, POLLOUT, 0};
-      const int ready = ::poll(&p, 1, milliseconds_left(deadline));
+      const int ready = ::poll(&p, 1, poll_milliseconds(deadline));
       if (ready < 0 && errno == EINTR) continue;
-      if (ready == 0) throw ChildFault{Fault::hung, "the program did not read its input in time"};
+      if (ready == 0) {
+        if (Clock::now() < deadline) continue;
+        throw ChildFault{Fault::hung, "the program did not read its input in time"};
+      }
       const ssize_t n = ::send(fd, line.data() + sent, line.size() - sent, MSG_NOSIGNAL);
       if (n < 0) {
         if (errno == EINTR || errno == EAGAIN) continue;
@@ -141,6 +184,23 @@ struct CommandProblem::Child {
                                              std::strerror(errno) + "): it died"};
       }
       sent += static_cast<std::size_t>(n);
+    }
+  }
+
+  // Appends what can be read now; false at end of file.
+  bool receive(int flags) {
+    char buffer[65536];
+    for (;;) {
+      const ssize_t n = ::recv(fd, buffer, sizeof buffer, flags);
+      if (n > 0) {
+        pending.append(buffer, static_cast<std::size_t>(n));
+        return true;
+      }
+      if (n == 0) return false;
+      if (errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return true;
+      throw ChildFault{Fault::crashed,
+                       std::string("reading from the program failed (") + std::strerror(errno) + ")"};
     }
   }
 
@@ -155,20 +215,23 @@ struct CommandProblem::Child {
       if (pending.size() > kMaxJsonBytes)
         throw ChildFault{Fault::garbled, "reply line longer than " +
                                              std::to_string(kMaxJsonBytes) + " bytes"};
-      pollfd p{fd, POLLIN, 0};
-      const int left = milliseconds_left(deadline);
-      const int ready = left > 0 ? ::poll(&p, 1, left) : 0;
-      if (ready < 0 && errno == EINTR) continue;
-      if (ready == 0) throw ChildFault{Fault::hung, "no reply within the time limit"};
-      char buffer[65536];
-      const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-      if (n < 0) {
-        if (errno == EINTR || errno == EAGAIN) continue;
-        throw ChildFault{Fault::crashed, std::string("reading from the program failed (") +
-                                             std::strerror(errno) + ")"};
+      if (program_ended()) {
+        // What it wrote before it exited still counts; then no waiting on a
+        // socket that a child it left behind may hold open.
+        const std::size_t before = pending.size();
+        if (receive(MSG_DONTWAIT) && pending.size() > before) continue;
+        if (pending.find('\n') == std::string::npos) throw_ended();
+        continue;
       }
-      if (n == 0) throw ChildFault{Fault::crashed, "the program closed its output (it exited or crashed)"};
-      pending.append(buffer, static_cast<std::size_t>(n));
+      pollfd p{fd, POLLIN, 0};
+      const int ready = ::poll(&p, 1, poll_milliseconds(deadline));
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready == 0) {
+        if (Clock::now() < deadline) continue;
+        throw ChildFault{Fault::hung, "no reply within the time limit"};
+      }
+      if (!receive(0))
+        throw ChildFault{Fault::crashed, "the program closed its output (it exited or crashed)"};
     }
   }
 };
@@ -183,6 +246,10 @@ CommandProblem::CommandProblem(CommandOptions options) : options_(std::move(opti
                       " must be below upper = " + std::to_string(options_.upper));
   if (!(options_.timeout > 0.0))
     throw ConfigError("command: timeout = " + std::to_string(options_.timeout) + " must be > 0");
+  if (options_.max_starts < 1 || options_.max_start_failures < 1)
+    throw ConfigError("command: max_starts = " + std::to_string(options_.max_starts) +
+                      " and max_start_failures = " + std::to_string(options_.max_start_failures) +
+                      " must be at least 1");
   if (options_.processes < 1)
     throw ConfigError("command: processes = " + std::to_string(options_.processes) +
                       " must be at least 1");
@@ -191,6 +258,16 @@ CommandProblem::CommandProblem(CommandOptions options) : options_(std::move(opti
 CommandProblem::~CommandProblem() {
   std::lock_guard lock(mutex_);
   for (auto& child : idle_) child->stop_gracefully();
+  const auto f = failures();
+  if (f.crashed + f.hung + f.garbled == 0 && run_error_.empty()) return;
+  // One summary per problem instance (one per run in a suite), on stderr.
+  std::ostringstream text;
+  text << "optbench: command '" << shorten_for_message(options_.command, 200) << "': " << f.crashed
+       << " crashed, " << f.hung << " hung, " << f.garbled << " garbled of " << f.requests
+       << " requests, " << f.starts << " starts";
+  if (!run_error_.empty()) text << "; stopped: " << run_error_;
+  else text << "; first: " << first_failure_;
+  std::cerr << text.str() << "\n";
 }
 
 Bounds CommandProblem::bounds() const {
@@ -237,12 +314,8 @@ void CommandProblem::request(Child& child, const Population& xs, Eigen::Index fi
     double allowance = options_.timeout * static_cast<double>(count);
     if (!child.running()) {
       allowance += options_.startup_timeout;
-      if (starts_.load() >= options_.max_starts)
-        throw NumericalError("command: the program was started " +
-                             std::to_string(options_.max_starts) +
-                             " times (max_starts); no more restarts");
+      reserve_start();
       child.start(options_.command);
-      ++starts_;
       json hello = {{"protocol", protocol_name},
                     {"dimension", options_.dimension},
                     {"lower", std::vector<double>(static_cast<std::size_t>(dims), options_.lower)},
@@ -261,8 +334,14 @@ void CommandProblem::request(Child& child, const Population& xs, Eigen::Index fi
     } catch (const ConfigError& e) {
       throw ChildFault{Fault::garbled, e.what()};
     }
+    if (child.replies++ == 0) {
+      std::lock_guard lock(mutex_);
+      answered_ = true;
+    }
   } catch (const ChildFault& fault) {
+    const bool never_answered = child.replies == 0;
     child.kill_now();
+    const int status = child.end_status;  // exit status, unless our SIGKILL ended it
     switch (fault.kind) {
       case Fault::crashed: ++crashed_; break;
       case Fault::hung: ++hung_; break;
@@ -271,13 +350,54 @@ void CommandProblem::request(Child& child, const Population& xs, Eigen::Index fi
     const char* kind = fault.kind == Fault::crashed ? "crashed"
                        : fault.kind == Fault::hung  ? "hung"
                                                     : "garbled reply";
-    throw NumericalError(std::string("command (") + kind + "): " + fault.what);
+    std::string message = std::string("command (") + kind + "): " + fault.what;
+    if (fault.kind == Fault::crashed && message.find(" without a reply") == std::string::npos)
+      message += "; the program " + exit_text(status);
+    note_failure(message, never_answered,
+                 WIFEXITED(status) && (WEXITSTATUS(status) == 126 || WEXITSTATUS(status) == 127));
+    throw NumericalError(message);
   }
+}
+
+// Under mutex_: the run's error, once there is one, for every later request.
+void CommandProblem::reserve_start() const {
+  std::lock_guard lock(mutex_);
+  if (!run_error_.empty()) throw RunError(run_error_);
+  if (starts_.load() >= options_.max_starts) {
+    run_error_ = "command: the program was started max_starts = " +
+                 std::to_string(options_.max_starts) + " times; the run stops (last failure: " +
+                 last_failure_ + ")";
+    throw RunError(run_error_);
+  }
+  ++starts_;
+}
+
+void CommandProblem::note_failure(const std::string& message, bool never_answered,
+                                  bool not_found) const {
+  std::lock_guard lock(mutex_);
+  if (first_failure_.empty()) first_failure_ = message;
+  last_failure_ = message;
+  if (answered_ || !never_answered) return;
+  ++failed_first_starts_;
+  const std::string program = "'" + shorten_for_message(options_.command, 200) + "'";
+  if (not_found)
+    run_error_ = "command: cannot run " + program +
+                 " (/bin/sh -c exited with status 126 or 127: not found or not executable "
+                 "before any reply)";
+  else if (failed_first_starts_ >= options_.max_start_failures)
+    run_error_ = "command: " + program + " failed its first " +
+                 std::to_string(failed_first_starts_) +
+                 " starts in a row without one valid reply (max_start_failures); last: " + message;
+  if (!run_error_.empty()) throw RunError(run_error_);
 }
 
 void CommandProblem::evaluate_batch(const Population& xs, Eigen::Index first, Eigen::Index count,
                                     Eigen::Ref<Eigen::VectorXd> values) const {
   if (count <= 0) return;
+  {
+    std::lock_guard lock(mutex_);
+    if (!run_error_.empty()) throw RunError(run_error_);
+  }
   auto child = acquire();
   try {
     request(*child, xs, first, count, values.segment(first, count));
@@ -330,7 +450,11 @@ RegistryEntry<Problem> command_registry_entry() {
        ParameterSpec::integer("processes", 1, 1, 1024,
                               "program instances at most (one per concurrent batch)"),
        ParameterSpec::integer("max_starts", 100, 1, 1000000,
-                              "program starts at most, restarts after a failure included")},
+                              "program starts at most, restarts after a failure included; "
+                              "then the run stops with an error"),
+       ParameterSpec::integer("max_start_failures", 3, 1, 1000000,
+                              "starts in a row that fail before the program's first valid reply "
+                              "(a program that cannot start); then the run stops with an error")},
       [](const Parameters& p) -> std::unique_ptr<Problem> {
         CommandOptions o;
         o.command = p.text("command");
@@ -341,6 +465,7 @@ RegistryEntry<Problem> command_registry_entry() {
         o.startup_timeout = p.real("startup_timeout");
         o.processes = static_cast<int>(p.integer("processes"));
         o.max_starts = static_cast<int>(p.integer("max_starts"));
+        o.max_start_failures = static_cast<int>(p.integer("max_start_failures"));
         return std::make_unique<CommandProblem>(o);
       });
 }

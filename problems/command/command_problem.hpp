@@ -40,7 +40,8 @@ struct CommandOptions {
   double timeout = 10.0;    // seconds per candidate for a reply; the batch gets count x timeout
   double startup_timeout = 30.0;  // extra seconds for the first reply after a (re)start
   int processes = 1;        // children at most (the pool size)
-  int max_starts = 100;     // program starts at most; then every evaluation fails at once
+  int max_starts = 100;     // program starts at most; then the run stops (RunError)
+  int max_start_failures = 3;  // failed starts before any valid reply; then the run stops
 };
 
 // Failures by kind (each also reaches the evaluator as an exception).
@@ -75,12 +76,19 @@ class CommandProblem final : public Problem {
   void release(std::unique_ptr<Child> child) const;
   void request(Child& child, const Population& xs, Eigen::Index first, Eigen::Index count,
                Eigen::Ref<Eigen::VectorXd> values) const;
+  void reserve_start() const;
+  void note_failure(const std::string& message, bool never_answered, bool not_found) const;
 
   CommandOptions options_;
   mutable std::mutex mutex_;
   mutable std::condition_variable idle_changed_;
   mutable std::vector<std::unique_ptr<Child>> idle_;
   mutable int running_ = 0;  // children alive (idle or in use)
+  // Under mutex_: whether any start answered once, failed starts before that,
+  // the run's error (RunError, then thrown by every request), failure texts.
+  mutable bool answered_ = false;
+  mutable int failed_first_starts_ = 0;
+  mutable std::string run_error_, first_failure_, last_failure_;
   mutable std::atomic<std::int64_t> next_id_{1};
   mutable std::atomic<std::int64_t> crashed_{0}, hung_{0}, garbled_{0}, starts_{0}, requests_{0};
 };

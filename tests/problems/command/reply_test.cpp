@@ -74,6 +74,7 @@ TEST(CommandReply, CorpusRepliesThroughAProgramAreReadOrGarbled) {
                 "'; printf '\\n'";
     o.dimension = 1;
     o.timeout = 30.0;
+    o.max_start_failures = 100;  // every start garbles: still candidates, not a run error
     const CommandProblem problem(o);
     Population xs(1, 2);
     xs << 0.5, -0.5;
