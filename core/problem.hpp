@@ -1,6 +1,7 @@
 #pragma once
 // The problem contract (after pagmo2's user-defined problem): a name, a
 // dimension, box bounds and a thread-safe const evaluation. Minimisation.
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -35,6 +36,12 @@ class Problem {
 
   // Known optimal value, if any (classic functions); used for targets.
   [[nodiscard]] virtual std::optional<double> known_optimum() const { return std::nullopt; }
+
+  // A problem with state across evaluations (external programs it keeps
+  // running, failure counters, restart limits) returns a new instance with
+  // the same options, which one run then owns, so that a run is the same
+  // alone or beside others in a suite; nullptr (the default): runs share this.
+  [[nodiscard]] virtual std::unique_ptr<Problem> instance_for_run() const { return nullptr; }
 
   // Optional details of one candidate for people, as a JSON object (for
   // example a controller's gains and closed-loop eigenvalues); `optbench

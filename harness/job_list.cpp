@@ -395,8 +395,11 @@ JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags
   // observer, with stop reason "observer".)
   std::optional<RunResult> result;
   std::string error;
+  // A problem with state of its own gets one instance per run (problem.hpp).
+  const std::unique_ptr<Problem> own = in.problems[job.problem]->instance_for_run();
+  const Problem& problem = own ? *own : *in.problems[job.problem];
   try {
-    result = optimize(*in.optimizers[job.optimizer], *in.problems[job.problem],
+    result = optimize(*in.optimizers[job.optimizer], problem,
                       problem_termination(suite, p), job.seed, observers, evaluator_options);
   } catch (...) {
     error = current_exception_text();
@@ -409,7 +412,7 @@ JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags
   RunRecord record = job_record(suite, job, *in.optimizers[job.optimizer], in.build, place);
   record.wall_seconds = seconds;
   if (result) {
-    store_result(record, *result, recorder.trace(), *in.problems[job.problem]);
+    store_result(record, *result, recorder.trace(), problem);
   } else {
     record.failed = true;
     record.error = error;

@@ -52,6 +52,11 @@ int poll_milliseconds(Clock::time_point deadline) {
   return static_cast<int>(std::clamp<long long>(left.count(), 0, slice_ms));
 }
 
+// One text for every way an ended program shows (its exit seen, end of file,
+// a broken pipe: which comes first is timing), so that a run's recorded
+// failure does not depend on it; the exit status is added after the reap.
+constexpr const char* ended_text = "the program ended without a reply";
+
 std::string exit_text(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
@@ -163,7 +168,7 @@ struct CommandProblem::Child {
   }
 
   [[noreturn]] void throw_ended() const {
-    throw ChildFault{Fault::crashed, "the program " + exit_text(end_status) + " without a reply"};
+    throw ChildFault{Fault::crashed, ended_text};
   }
 
   void send_line(const std::string& line, Clock::time_point deadline) {
@@ -180,8 +185,7 @@ struct CommandProblem::Child {
       const ssize_t n = ::send(fd, line.data() + sent, line.size() - sent, MSG_NOSIGNAL);
       if (n < 0) {
         if (errno == EINTR || errno == EAGAIN) continue;
-        throw ChildFault{Fault::crashed, std::string("writing to the program failed (") +
-                                             std::strerror(errno) + "): it died"};
+        throw ChildFault{Fault::crashed, ended_text};
       }
       sent += static_cast<std::size_t>(n);
     }
@@ -231,7 +235,7 @@ struct CommandProblem::Child {
         throw ChildFault{Fault::hung, "no reply within the time limit"};
       }
       if (!receive(0))
-        throw ChildFault{Fault::crashed, "the program closed its output (it exited or crashed)"};
+        throw ChildFault{Fault::crashed, ended_text};
     }
   }
 };
@@ -351,8 +355,7 @@ void CommandProblem::request(Child& child, const Population& xs, Eigen::Index fi
                        : fault.kind == Fault::hung  ? "hung"
                                                     : "garbled reply";
     std::string message = std::string("command (") + kind + "): " + fault.what;
-    if (fault.kind == Fault::crashed && message.find(" without a reply") == std::string::npos)
-      message += "; the program " + exit_text(status);
+    if (fault.kind == Fault::crashed) message += " (it " + exit_text(status) + ")";
     note_failure(message, never_answered,
                  WIFEXITED(status) && (WEXITSTATUS(status) == 126 || WEXITSTATUS(status) == 127));
     throw NumericalError(message);
@@ -413,6 +416,10 @@ double CommandProblem::evaluate(const VectorRef& x) const {
   Eigen::VectorXd value(1);
   evaluate_batch(one, 0, 1, value);
   return value(0);
+}
+
+std::unique_ptr<Problem> CommandProblem::instance_for_run() const {
+  return std::make_unique<CommandProblem>(options_);
 }
 
 CommandFailures CommandProblem::failures() const {

@@ -66,6 +66,8 @@ class CommandProblem final : public Problem {
   void evaluate_batch(const Population& xs, Eigen::Index first, Eigen::Index count,
                       Eigen::Ref<Eigen::VectorXd> values) const override;
   [[nodiscard]] nlohmann::json describe(const VectorRef& x) const override;
+  // Each run its own programs, counters and limits (core/problem.hpp).
+  [[nodiscard]] std::unique_ptr<Problem> instance_for_run() const override;
   [[nodiscard]] CommandFailures failures() const;
   [[nodiscard]] const CommandOptions& options() const { return options_; }
 
