@@ -404,7 +404,9 @@ JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags
                        const ExecutionPlace& place, const JobHooks& hooks) {
   const Suite& suite = in.suite;
   const auto& p = suite.problems[job.problem];
-  const Problem& problem = *in.problems[job.problem];
+  // A problem with state of its own gets one instance per run (problem.hpp).
+  const std::unique_ptr<Problem> own = in.problems[job.problem]->instance_for_run();
+  const Problem& problem = own ? *own : *in.problems[job.problem];
   JobOutcome outcome;
   ConvergenceRecorder recorder;
   InterruptObserver interrupt(stop);
@@ -453,7 +455,7 @@ JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags
   RunRecord record = job_record(suite, job, *in.optimizers[job.optimizer], in.build, place);
   record.wall_seconds = seconds;
   if (result) {
-    store_result(record, *result, recorder.trace(), *in.problems[job.problem]);
+    store_result(record, *result, recorder.trace(), problem);
   } else {
     record.failed = true;
     record.error = error;
