@@ -59,6 +59,16 @@ CLI::App* add_command_group(CLI::App& app, const std::string& name, const std::s
 int print_result(const nlohmann::json& result, const std::string& field,
                  const std::string& write_error, const std::string& what);
 
+// --export of `evaluate` and `optimize`: writes the "controller" block of a
+// problem's describe() output `details` to `path` in the format its
+// extension names (.json, .m for MATLAB/Octave, .py for numpy);
+// ConfigError naming --export when `problem` has no controller there, the
+// extension is unknown or the file cannot be written. check_export_path
+// checks the extension alone (before the work).
+void export_controller(const std::string& problem, const nlohmann::json& details,
+                       const std::string& path);
+void check_export_path(const std::string& path);
+
 struct CommandEntry {
   std::string name;
   int order;  // position in `optbench --help` (smaller first)

@@ -30,9 +30,8 @@ struct EvaluateOptions {
   std::string model;
   std::string export_file;  // --export: .json, .m (MATLAB/Octave) or .py
 };
+}  // namespace
 
-// Writes the problem's "controller" block (describe()) to `path`, in the
-// format its extension names.
 void export_controller(const std::string& problem, const nlohmann::json& details,
                        const std::string& path) {
   if (!details.contains("controller"))
@@ -59,6 +58,16 @@ void export_controller(const std::string& problem, const nlohmann::json& details
   out.flush();
   if (!out) throw ConfigError("--export = '" + path + "': writing failed");
 }
+
+void check_export_path(const std::string& path) {
+  for (const char* suffix : {".json", ".m", ".py"}) {
+    const std::string s = suffix;
+    if (path.size() > s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0) return;
+  }
+  throw ConfigError("--export = '" + path + "': the file name must end in .json, .m or .py");
+}
+
+namespace {
 
 Vector parse_list(const std::string& field, const std::string& text) {
   const std::vector<double> values = parse_number_list(field, text);

@@ -37,6 +37,7 @@ struct OptimizeOptions {
   std::string target;
   std::string seed = "1";
   std::string out;  // run file to write (the record format of `optbench run`)
+  std::string export_file;  // --export: the best candidate's controller (.json, .m, .py)
 };
 // Stops the run at the next evaluation once SIGINT or SIGTERM arrived
 // (harness/interrupt.hpp) and, on a terminal, shows evaluations done of the
@@ -82,6 +83,10 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--out", opts->out,
                   "also write the run as a run file (the format of `optbench run`'s "
                   "DIR/runs/.../run-NNNN.json, with its convergence trace)");
+  cmd->add_option("--export", opts->export_file,
+                  "write the controller of the run's best candidate (control problems: named "
+                  "gains, closed loop, step metrics, margins, weights; as `evaluate --export`) to "
+                  "FILE: .json, .m (MATLAB/Octave) or .py (numpy)");
   on_chosen(cmd, dispatch, [opts] {
     constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 40;
     const auto budget = parse_unsigned("--budget", opts->budget, 1, kMaxCount);
@@ -93,6 +98,10 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
     const auto problem = problem_registry().make(opts->problem, problem_options);
     const auto optimizer = optimizer_registry().make(opts->optimizer, optimizer_parameters);
     if (!opts->out.empty()) check_writable("--out", opts->out);  // before the work
+    if (!opts->export_file.empty()) {
+      check_export_path(opts->export_file);
+      check_writable("--export", opts->export_file);
+    }
     Termination termination;
     termination.max_evaluations = static_cast<std::int64_t>(budget);
     if (iterations > 0) termination.max_iterations = static_cast<std::int64_t>(iterations);
@@ -151,6 +160,19 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
         out["write_error"] = write_error;
       }
     }
+    std::string export_error;
+    if (!opts->export_file.empty()) {
+      try {
+        export_controller(opts->problem, problem->describe(r.best_x), opts->export_file);
+        out["controller_exported_to"] = opts->export_file;
+      } catch (const std::exception& e) {
+        export_error = e.what();
+        out["controller_exported_to"] = nullptr;
+        out["export_error"] = export_error;
+      }
+    }
+    if (write_error.empty() && !export_error.empty())
+      return print_result(out, "--export", export_error, "result");
     return print_result(out, "--out", write_error, "result");
   });
 }

@@ -48,6 +48,8 @@ json loop_margins_json(const std::vector<LoopMargins>& margins,
                    {"gain_margin_lower_db", finite_or_null(m.gain_lower_db())},
                    {"phase_margin_deg", finite_or_null(m.phase_margin_deg)},
                    {"phase_crossover_rad_s", m.phase_crossover},
+                   {"phase_crossover_upper_rad_s", m.phase_crossover_upper},
+                   {"phase_crossover_lower_rad_s", m.phase_crossover_lower},
                    {"gain_crossover_rad_s", m.gain_crossover},
                    {"disk_margin_alpha", m.disk.alpha},
                    {"disk_gain_margin_lower", m.disk.gain_lower},
@@ -57,6 +59,26 @@ json loop_margins_json(const std::vector<LoopMargins>& margins,
                    {"disk_frequency_rad_s", finite_or_null(m.disk.frequency)}});
   }
   return out;
+}
+
+json controller_conventions() {
+  return {
+      {"integrator",
+       "x_i' = y - r (optbench); MATLAB's lqi integrates r - y, so its integrator gains have the "
+       "opposite sign: K_i_matlab = -K_i, K_matlab = [K_x -K_i] (and F_matlab for an outer "
+       "loop's integrators); u = -K [x; x_i] in both"},
+      {"margins",
+       "loop-at-a-time at the plant inputs: S = I + C_u (sI - A_cl)^-1 B_u, C_u the plant-input "
+       "rows of C_cl; channel i broken with the others closed is l_i = 1/S_ii - 1 (negative "
+       "feedback); B_u is the plant's input matrix B_plant in the closed loop's states"},
+      {"null",
+       "non-finite: a gain margin with no phase crossover or a phase margin with no gain "
+       "crossover (infinite), a step metric that does not exist"}};
+}
+
+Matrix matlab_integrator_sign(Matrix gain, Eigen::Index from, Eigen::Index count) {
+  gain.middleCols(from, count) *= -1.0;
+  return gain;
 }
 
 }  // namespace optbench::control

@@ -18,7 +18,9 @@
 //
 // Per channel:
 //   - classical gain margins (factors; `gain_upper` the smallest > 1 at a
-//     phase crossover, `gain_lower` the largest < 1) and the phase margin
+//     phase crossover, `gain_lower` the largest < 1, each with its -180 deg
+//     crossing, and `phase_crossover` the crossing of the one nearest 0 dB,
+//     as MATLAB's and Octave's `margin` report it) and the phase margin
 //     (smallest |180 deg + arg l| at a gain crossover), on a log-frequency
 //     grid with each crossing refined by the Illinois variant of regula falsi
 //     on log10(w) (Dowell & Jarratt 1971, BIT 11:168-174);
@@ -73,7 +75,11 @@ DiskMargin balanced_disk(double alpha);
 
 struct LoopMargins {
   double gain_upper = 0, gain_lower = 0, phase_margin_deg = 0;
-  double phase_crossover = 0, gain_crossover = 0;  // rad/s of the limiting ones (0 if none)
+  // rad/s of the limiting gain margin (the one nearest 0 dB) and phase
+  // margin, and of the upper and lower gain margins' phase crossovers (0 if
+  // none).
+  double phase_crossover = 0, gain_crossover = 0;
+  double phase_crossover_upper = 0, phase_crossover_lower = 0;
   DiskMargin disk{};
   [[nodiscard]] double gain_upper_db() const;  // +inf if none
   [[nodiscard]] double gain_lower_db() const;  // -inf if none (as a negative number)

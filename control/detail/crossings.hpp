@@ -39,8 +39,11 @@ double bisect_sign_change(G&& g, double lo, double hi, Midpoint&& midpoint, int 
 // `gain_upper` to the smallest factor > 1 at a phase crossover (+inf if
 // none), `gain_lower` to the largest < 1 (0 if none), `phase_margin_deg` to
 // the smallest 180 - |arg l| over gain crossovers (+inf if |l| never crosses
-// 1) and `phase_crossover`, `gain_crossover` to the rad/s of the limiting
-// ones; other members of `m` are left alone.
+// 1), `phase_crossover_upper` and `phase_crossover_lower` to the rad/s of
+// those two phase crossovers (0 if none), `phase_crossover` to the rad/s of
+// the limiting gain margin, the one nearest 0 dB (MATLAB's and Octave's
+// `margin` convention), and `gain_crossover` to the rad/s of the limiting
+// phase margin; other members of `m` are left alone.
 template <class Margins, class Loop, class Root>
 void classical_margins(const std::vector<double>& grid, const std::vector<std::complex<double>>& l,
                        Loop&& loop, Root&& root, Margins& m) {
@@ -48,6 +51,8 @@ void classical_margins(const std::vector<double>& grid, const std::vector<std::c
   m.gain_upper = inf;
   m.gain_lower = 0.0;
   m.phase_margin_deg = inf;
+  m.phase_crossover = m.phase_crossover_upper = m.phase_crossover_lower = 0.0;
+  m.gain_crossover = 0.0;
   for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
     const std::complex<double> l0 = l[k], l1 = l[k + 1];
     if ((std::abs(l0) < 1.0) != (std::abs(l1) < 1.0)) {
@@ -65,12 +70,18 @@ void classical_margins(const std::vector<double>& grid, const std::vector<std::c
       const double factor = 1.0 / std::abs(lx);
       if (factor > 1.0 && factor < m.gain_upper) {
         m.gain_upper = factor;
-        m.phase_crossover = std::pow(10.0, x);
+        m.phase_crossover_upper = std::pow(10.0, x);
       } else if (factor < 1.0 && factor > m.gain_lower) {
         m.gain_lower = factor;
+        m.phase_crossover_lower = std::pow(10.0, x);
       }
     }
   }
+  // The limiting one: smaller |log| of the factor (a missing side is
+  // infinitely far: gain_upper +inf, gain_lower 0).
+  const bool lower_limits =
+      m.gain_lower > 0.0 && (!std::isfinite(m.gain_upper) || 1.0 / m.gain_lower < m.gain_upper);
+  m.phase_crossover = lower_limits ? m.phase_crossover_lower : m.phase_crossover_upper;
 }
 
 }  // namespace optbench::control::detail

@@ -18,10 +18,17 @@
 //     other three closed), and each channel's balanced (skew 0) disk margin
 //     alpha with its disk gain margins [gmin, gmax] and disk phase margin
 //     (Seiler, Packard & Gahinet 2020; control/margins.hpp), from 3000
-//     log-spaced frequencies in [1e-4, 1e5] rad/s plus the closed-loop modes.
+//     log-spaced frequencies in [1e-4, 1e5] rad/s plus the closed-loop modes;
+//   - "matrices" also hold the plant's input matrix B_plant (11 x 4) and B_u
+//     (the same in the 20 closed-loop states), from which, with A_cl and the
+//     plant-input rows of C_cl, the margins can be recomputed, and the gains
+//     in MATLAB's `lqi` integrator sign (K_i_matlab, K_matlab, F_matlab);
+//   - "conventions": the integrator sign, the margin recipe, what null means
+//     (control/controller_json.hpp).
 // Writers turn the object into a MATLAB/Octave script or a Python snippet
-// that rebuild every matrix (numbers with 17 significant digits, so the
-// round trip is exact).
+// with the same content: every matrix, weights, step_info, margins and
+// conventions (numbers with 17 significant digits, so the round trip is
+// exact; JSON null is [] in MATLAB, None in Python).
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
@@ -45,15 +52,21 @@ nlohmann::json controller_export(const Model& model, const Weights& weights,
 // crossovers (+inf if |l| never crosses 1).
 struct ScalarMargins {
   double gain_upper = 0, gain_lower = 0, phase_margin_deg = 0;
-  double phase_crossover = 0, gain_crossover = 0;  // rad/s of the limiting ones (0 if none)
+  // rad/s of the limiting gain margin (nearest 0 dB) and phase margin, and
+  // of the upper and lower gain margins' phase crossovers (0 if none).
+  double phase_crossover = 0, gain_crossover = 0;
+  double phase_crossover_upper = 0, phase_crossover_lower = 0;
 };
 ScalarMargins scalar_margins(const control::Matrix& a, const control::Matrix& b,
                              const control::Matrix& c, double lo = -4, double hi = 5,
                              int points = 3000);
 
-// The export as a MATLAB/Octave script (structs ctrl.K_x, ..., and ss() of
-// the closed loop when the control package is present) or a Python snippet
-// (numpy arrays in a dict, python-control StateSpace when importable).
+// The export as a MATLAB/Octave script (struct ctrl: ctrl.K_x, ...,
+// ctrl.weights, ctrl.step_info(k), ctrl.margins(k), ctrl.conventions, and
+// ctrl.sys = ss() of the closed loop when the control package/toolbox is
+// present; Octave's is loaded with `pkg load control`) or a Python snippet
+// (numpy arrays in the dict ctrl; weights, step_info, margins, conventions,
+// meta as Python values; python-control StateSpace sys_cl when importable).
 std::string controller_to_matlab(const nlohmann::json& controller);
 std::string controller_to_python(const nlohmann::json& controller);
 

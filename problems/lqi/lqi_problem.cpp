@@ -320,12 +320,34 @@ nlohmann::json LqiProblem::describe(const VectorRef& z) const {
         {"C_cl", named(c_closed, outputs, plant.augmented_states)},
         {"D_cl", named(Matrix::Zero(c_closed.rows(), d.B_closed.cols()), outputs, references)},
         {"Phi", named(zoh.Phi, plant.augmented_states, plant.augmented_states)},
-        {"Gamma", named(zoh.Gamma, plant.augmented_states, references)}}}};
+        {"Gamma", named(zoh.Gamma, plant.augmented_states, references)},
+        {"B_plant", named(plant.B, states, plant.inputs)},
+        {"B_u", named(d.B_aug, plant.augmented_states, plant.inputs)},
+        {"K_i_matlab", named(-d.K_i, plant.inputs, integrators)},
+        {"K_matlab", named(control::matlab_integrator_sign(d.K, plant.n(), plant.p()),
+                           plant.inputs, plant.augmented_states)}}},
+      {"conventions", control::controller_conventions()}};
   // Loop-at-a-time margins at the plant inputs (control/margins.hpp): the
   // loop signal u = C_input xa enters the augmented plant through B_aug.
-  if (f.outcome == LqiFitness::Outcome::ok)
+  if (f.outcome == LqiFitness::Outcome::ok) {
     out["controller"]["margins"] = control::loop_margins_json(
         control::loop_at_a_time_margins(d.A_closed, d.B_aug, d.C_input), plant.inputs);
+    // Step metrics of each experiment's tracked output (python-control's
+    // step_info names), from the reference simulation; the steady-state
+    // value is the closed loop's, -C_t A_cl^-1 B_cl r.
+    const Eigen::PartialPivLU<Matrix> lu(d.A_closed);
+    json steps = json::array();
+    for (int e = 0; e < static_cast<int>(plant.steps.size()); ++e) {
+      const LqiStepResponse s = simulate_step(plant, d, e);
+      const int t = plant.steps[static_cast<std::size_t>(e)].tracked;
+      const Vector y_ss = d.C_tracked * lu.solve(-(d.B_closed * s.reference));
+      const Vector y = s.tracked.row(t).transpose();
+      steps.push_back(control::step_info_json(
+          control::step_info(y, plant.sample_time, y_ss(t)),
+          references[static_cast<std::size_t>(t)], tracked[static_cast<std::size_t>(t)]));
+    }
+    out["controller"]["step_info"] = steps;
+  }
   json eig = json::array();
   for (Eigen::Index i = 0; i < d.eigenvalues.size(); ++i)
     eig.push_back({d.eigenvalues(i).real(), d.eigenvalues(i).imag()});
@@ -341,7 +363,7 @@ RegistryEntry<Problem> lqi_registry_entry() {
       "LQI weight tuning of a linear plant from a file: ITAE + effort of step experiments "
       "(the helicopter spec's fitness for one LQI loop)",
       {ParameterSpec::text(
-          "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor.json)")},
+          "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)")},
       [](const Parameters& params) -> std::unique_ptr<Problem> {
         const std::string& path = params.text("plant");
         if (path.empty())

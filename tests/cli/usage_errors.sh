@@ -49,6 +49,19 @@ expect 2 "nested deeper" evaluate --model "$work/deep-model.json" --x 1,1,1,1,1,
 expect 2 "larger than the limit" evaluate --model /dev/zero --x 1,1,1,1,1,1,1,1
 expect 2 "nested deeper" evaluate --problem lqi-tuning --problem-options "{\"plant\": \"$work/deep-plant.json\"}" --x 1,1
 expect 2 "larger than the limit" evaluate --problem lqi-tuning --problem-options '{"plant": "/dev/zero"}' --x 1,1
+plants="$(cd "$(dirname "$0")/../../models/plants" && pwd)"
+dc_motor="{\"plant\": \"$plants/dc-motor-position.json\"}"
+expect 2 "--export = '$work/c.txt'" optimize --problem lqi-tuning --problem-options "$dc_motor" --optimizer de --budget 40 --export "$work/c.txt"
+expect 1 "has no controller" optimize --problem sphere --budget 40 --export "$work/c.json"
+# optimize --export writes the run's best controller: its weights are best_x, its F best_value.
+if "$bin" optimize --problem lqi-tuning --problem-options "$dc_motor" --optimizer de --budget 60 \
+    --export "$work/best.json" >"$work/best.out" 2>"$work/best.err" &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); c=json.load(open(sys.argv[2])); assert r["controller_exported_to"]==sys.argv[2]; assert c["weights"]["z"]==r["best_x"], (c["weights"]["z"], r["best_x"]); assert c["weights"]["f"]==r["best_value"]; assert c["step_info"] and c["margins"]' "$work/best.out" "$work/best.json"; then
+  echo "ok: optimize --export writes the best controller"
+else
+  echo "FAIL: optimize --export: $(head -c 300 "$work/best.err")"
+  failures=$((failures + 1))
+fi
 expect 2 "--seed" sysid identify --seed -1 --records "$work" --out "$work/m.json"
 expect 2 "--seed" sysid generate --seed 18446744073709551616 --out "$work/g"
 expect 2 "--x" robustness --x 0x3 3 3 0 0 0 0 0 --samples 2

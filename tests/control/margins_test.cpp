@@ -2,7 +2,9 @@
 // balanced disk margins (control/margins.hpp), against closed-form loops.
 #include <cmath>
 #include <random>
+#include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
@@ -106,6 +108,66 @@ TEST(Margins, ClassicalMarginsOfAThirdOrderLag) {
   // The disk is inside the classical margins.
   EXPECT_LT(m.disk.gain_upper, m.gain_upper);
   EXPECT_LT(m.disk.phase_margin_deg, m.phase_margin_deg);
+}
+
+// l(s) = num(s) / den(s) in controllable canonical form; den monic, given
+// from s^0 up without its leading 1, num from s^0 up (strictly proper).
+struct Companion {
+  Matrix a, b, c;
+  Companion(const std::vector<double>& den, const std::vector<double>& num) {
+    const auto n = static_cast<Eigen::Index>(den.size());
+    a = Matrix::Zero(n, n);
+    b = Matrix::Zero(n, 1);
+    c = Matrix::Zero(1, n);
+    for (Eigen::Index i = 0; i + 1 < n; ++i) a(i, i + 1) = 1.0;
+    for (Eigen::Index j = 0; j < n; ++j) a(n - 1, j) = -den[static_cast<std::size_t>(j)];
+    b(n - 1, 0) = 1.0;
+    for (std::size_t j = 0; j < num.size(); ++j) c(0, static_cast<Eigen::Index>(j)) = num[j];
+  }
+};
+
+// Margins of l both as an open loop and as channel 0 of its closed loop
+// x' = (a - b c) x (the loop-at-a-time path, S = 1 - c (sI - a + b c)^-1 b).
+std::vector<LoopMargins> both_paths(const Companion& l) {
+  const Matrix closed = l.a - l.b * l.c;
+  EXPECT_LT(Eigen::EigenSolver<Matrix>(closed).eigenvalues().real().maxCoeff(), 0.0);
+  return {siso_margins(l.a, l.b, l.c), loop_at_a_time_margins(closed, l.b, -l.c)[0]};
+}
+
+TEST(Margins, OnlyALowerGainMarginHasItsPhaseCrossover) {
+  // l(s) = (s + 1)^2 / s^3: arg l = -270 + 2 atan(w) deg crosses -180 once,
+  // at w = 1 where |l| = 2, so the loop is stable for gains k > 1/2 only
+  // (closed loop s^3 + k s^2 + 2 k s + k, Routh: 2 k^2 > k) and never
+  // meets -180 deg where |l| < 1: gain margin 1/2 (-6.02 dB) at 1 rad/s,
+  // none above.
+  for (const LoopMargins& m : both_paths(Companion({0, 0, 0}, {1, 2, 1}))) {
+    EXPECT_NEAR(m.gain_lower, 0.5, 1e-9);
+    EXPECT_TRUE(std::isinf(m.gain_upper));
+    EXPECT_NEAR(m.phase_crossover, 1.0, 1e-9);
+    EXPECT_NEAR(m.phase_crossover_lower, 1.0, 1e-9);
+    EXPECT_EQ(m.phase_crossover_upper, 0.0);
+  }
+}
+
+TEST(Margins, TheGainMarginNearestZeroDbNamesThePhaseCrossover) {
+  // l(s) = 72 (s + 1)^2 / (s^3 (s + 6)^2): arg l = -270 + 2 atan(w) -
+  // 2 atan(w/6) deg is -180 where tan(atan w - atan(w/6)) = 1, i.e.
+  // w^2 - 5 w + 6 = 0: w = 2 with |l| = 72 * 5 / (8 * 40) = 9/8 and w = 3
+  // with |l| = 72 * 10 / (27 * 45) = 16/27. Gain margins 8/9 (-1.02 dB,
+  // at 2 rad/s) and 27/16 (+4.54 dB, at 3 rad/s); the lower one limits.
+  for (const LoopMargins& m :
+       both_paths(Companion({0, 0, 0, 36, 12}, {72, 144, 72}))) {
+    EXPECT_NEAR(m.gain_lower, 8.0 / 9.0, 1e-9);
+    EXPECT_NEAR(m.gain_upper, 27.0 / 16.0, 1e-9);
+    EXPECT_NEAR(m.phase_crossover_lower, 2.0, 1e-9);
+    EXPECT_NEAR(m.phase_crossover_upper, 3.0, 1e-9);
+    EXPECT_NEAR(m.phase_crossover, 2.0, 1e-9);
+  }
+  // At gain 100 (inside the stable range 64..121.5) the upper one limits:
+  // 121.5/100 is 1.69 dB, 100/64 3.88 dB.
+  for (const LoopMargins& m :
+       both_paths(Companion({0, 0, 0, 36, 12}, {100, 200, 100})))
+    EXPECT_NEAR(m.phase_crossover, 3.0, 1e-9);
 }
 
 TEST(Margins, BalancedDiskConversions) {

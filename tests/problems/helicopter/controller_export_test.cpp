@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/controller_json.hpp"
+#include "optbench/control/margins.hpp"
 #include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/helicopter/problem.hpp"
+#include "tests/support/controller_formats.hpp"
 #include "tests/support/third_order_lag.hpp"
 
 namespace {
@@ -98,13 +100,7 @@ TEST(ControllerExport, ScalarMarginsOfAKnownLoop) {
   optbench::testing::expect_third_order_lag_margins(scalar_margins(lag.a, lag.b, lag.c));
 }
 
-// A python3 that has numpy (the one on PATH, else the system's), or "".
-std::string python_with_numpy() {
-  for (const char* candidate : {"python3", "/usr/bin/python3"})
-    if (std::system((std::string(candidate) + " -c 'import numpy' > /dev/null 2>&1").c_str()) == 0)
-      return candidate;
-  return "";
-}
+using optbench::testing::python_with_numpy;
 
 TEST(ControllerExport, PythonSnippetRebuildsTheMatrices) {
   const std::string python = python_with_numpy();
@@ -137,6 +133,76 @@ TEST(ControllerExport, PythonSnippetRebuildsTheMatrices) {
   const std::string m = controller_to_matlab(c);
   EXPECT_NE(m.find("ctrl.K_x = ["), std::string::npos);
   EXPECT_NE(m.find("ctrl.names.K_x.rows = {'lat', 'lon', 'ped'};"), std::string::npos);
+}
+
+TEST(ControllerExport, EveryFormatCarriesTheJsonContent) {
+  // The .m script (parsed) and the .py snippet (run) define exactly the JSON
+  // block: matrices with names, weights, step_info, margins, conventions.
+  const Weights w = Weights::from_exponents(tuned_z());
+  const json c = controller_export(mettler_r50(), w, FitnessOptions{1.0, 0.5});
+  const std::string m = controller_to_matlab(c);
+  EXPECT_EQ(optbench::testing::matlab_export_content(m), c);
+  const std::string python = python_with_numpy();
+  if (python.empty()) GTEST_SKIP() << "no python3 with numpy";
+  EXPECT_EQ(optbench::testing::python_export_content(python, controller_to_python(c),
+                                                     "optbench_heli_export"),
+            c);
+}
+
+TEST(ControllerExport, CarriesStepMetricsWeightsAndThePlantInputMatrix) {
+  const Weights w = Weights::from_exponents(tuned_z());
+  const json c = controller_export(mettler_r50(), w, FitnessOptions{1.0, 0.5});
+  for (const char* key : {"z", "n", "l1", "l2", "f", "itae", "effort"})
+    EXPECT_TRUE(c.at("weights").contains(key)) << key;
+  for (const auto& s : c.at("step_info"))
+    for (const char* key : {"RiseTime", "SettlingTime", "SettlingMin", "SettlingMax", "Overshoot",
+                            "Undershoot", "Peak", "PeakTime", "SteadyStateValue"})
+      EXPECT_TRUE(s.contains(key)) << key;
+  const auto& mats = c.at("matrices");
+  EXPECT_EQ(named_matrix_values(mats.at("B_plant")), control::Matrix(mettler_r50().b_matrix()));
+  EXPECT_EQ(mats.at("B_plant").at("columns"), json({"col", "lat", "lon", "ped"}));
+  // The margins follow from the file alone: A_cl, B_u and C_cl's input rows.
+  const control::Matrix c_u = named_matrix_values(mats.at("C_cl")).bottomRows(4);
+  const auto again = control::loop_at_a_time_margins(named_matrix_values(mats.at("A_cl")),
+                                                     named_matrix_values(mats.at("B_u")), c_u);
+  ASSERT_EQ(again.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const json& m = c.at("margins")[i];
+    EXPECT_NEAR(again[i].gain_lower, m.at("gain_margin_lower").get<double>(), 1e-6);
+    EXPECT_NEAR(again[i].phase_margin_deg, m.at("phase_margin_deg").get<double>(), 1e-6);
+    // A lower gain margin has its -180 deg crossing, and the limiting
+    // margin's crossing is reported.
+    if (m.at("gain_margin_lower").get<double>() > 0.0) {
+      EXPECT_GT(m.at("phase_crossover_lower_rad_s").get<double>(), 0.0) << i;
+    }
+    if (m.at("gain_margin_lower").get<double>() > 0.0 || !m.at("gain_margin_upper").is_null()) {
+      EXPECT_GT(m.at("phase_crossover_rad_s").get<double>(), 0.0) << i;
+    }
+  }
+  // MATLAB's lqi sign: x_i' = r - y, so its integrator gains are negated.
+  const Design d = design_controller(mettler_r50(), w);
+  EXPECT_EQ(named_matrix_values(mats.at("K_i_matlab")), -d.K_i);
+  EXPECT_EQ(named_matrix_values(mats.at("K_matlab")).leftCols(8), d.K_x);
+  EXPECT_EQ(named_matrix_values(mats.at("K_matlab")).rightCols(3), -d.K_i);
+  EXPECT_EQ(named_matrix_values(mats.at("F_matlab")).leftCols(6), d.F_gain.leftCols(6));
+  EXPECT_EQ(named_matrix_values(mats.at("F_matlab")).rightCols(3), -d.F_gain.rightCols(3));
+  EXPECT_NE(c.at("conventions").at("integrator").get<std::string>().find("MATLAB"),
+            std::string::npos);
+  // Both scripts say so where the gains are written.
+  EXPECT_NE(controller_to_matlab(c).find("% Integrator sign: x_i' = y - r"), std::string::npos);
+  EXPECT_NE(controller_to_python(c).find("# Integrator sign: x_i' = y - r"), std::string::npos);
+}
+
+TEST(ControllerExport, MatlabScriptLoadsOctavesControlPackageBeforeSs) {
+  const std::string m = controller_to_matlab(controller_export(mettler_r50(), Weights::from_exponents(tuned_z())));
+  const std::size_t guard = m.find("if exist('OCTAVE_VERSION', 'builtin')");
+  const std::size_t load = m.find("pkg load control");
+  const std::size_t ss = m.find("ctrl.sys = ss(");
+  ASSERT_NE(guard, std::string::npos);
+  ASSERT_NE(load, std::string::npos);
+  ASSERT_NE(ss, std::string::npos);
+  EXPECT_LT(guard, load);
+  EXPECT_LT(load, ss);
 }
 
 TEST(ControllerExport, HelicopterDescribeCarriesTheController) {

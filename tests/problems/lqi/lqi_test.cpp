@@ -12,8 +12,11 @@
 
 #include "optbench/control/controller_json.hpp"
 #include "optbench/core/errors.hpp"
+#include "optbench/control/margins.hpp"
+#include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/lqi/lqi_problem.hpp"
 #include "optbench/problems/registry.hpp"
+#include "tests/support/controller_formats.hpp"
 
 namespace {
 
@@ -396,6 +399,38 @@ TEST(LqiExport, ControllerBlockReproducesF) {
   const double expected = c.at("weights").at("f").get<double>();
   EXPECT_EQ(expected, problem.evaluate(z));
   EXPECT_NEAR(f, expected, 1e-9 * expected);
+}
+
+TEST(LqiExport, EveryFormatCarriesStepMetricsMarginsAndThePlantInputMatrix) {
+  // The JSON block has step metrics under python-control's names, the
+  // plant's B and B_u (margins recomputable from the file), MATLAB-sign
+  // gains; the .m (parsed) and .py (run) exports define exactly that block.
+  const LqiPlant plant = load_plant_file(plant_path("dc-motor-position.json"));
+  const LqiProblem problem(plant);
+  const Eigen::VectorXd z = 0.4 * problem.bounds().lower + 0.6 * problem.bounds().upper;
+  const json c = problem.describe(z).at("controller");
+  ASSERT_EQ(c.at("step_info").size(), plant.steps.size());
+  for (const auto& s : c.at("step_info")) {
+    for (const char* key : {"RiseTime", "SettlingTime", "SettlingMin", "SettlingMax", "Overshoot",
+                            "Undershoot", "Peak", "PeakTime", "SteadyStateValue"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_NEAR(s.at("SteadyStateValue").get<double>(), plant.steps[0].amplitude, 1e-9);
+  }
+  const auto& m = c.at("matrices");
+  EXPECT_EQ(control::named_matrix_values(m.at("B_plant")), plant.B);
+  const LqiDesign d = design_lqi(plant, z);
+  EXPECT_EQ(control::named_matrix_values(m.at("K_i_matlab")), -d.K_i);
+  const auto again = control::loop_at_a_time_margins(
+      control::named_matrix_values(m.at("A_cl")), control::named_matrix_values(m.at("B_u")),
+      control::named_matrix_values(m.at("C_cl")).bottomRows(plant.m()));
+  EXPECT_NEAR(again[0].phase_margin_deg, c.at("margins")[0].at("phase_margin_deg").get<double>(),
+              1e-9);
+  EXPECT_EQ(optbench::testing::matlab_export_content(heli::controller_to_matlab(c)), c);
+  const std::string python = optbench::testing::python_with_numpy();
+  if (python.empty()) GTEST_SKIP() << "no python3 with numpy";
+  EXPECT_EQ(optbench::testing::python_export_content(python, heli::controller_to_python(c),
+                                                     "optbench_lqi_export"),
+            c);
 }
 
 }  // namespace
