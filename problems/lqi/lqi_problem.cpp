@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,40 @@ Vector reference_of(const LqiPlant& plant, int experiment) {
 }
 
 }  // namespace
+
+std::optional<Matrix> plant_steady_inputs(const LqiPlant& plant) {
+  const int n = plant.n(), m = plant.m(), p = plant.p();
+  if (p != m) return std::nullopt;
+  Matrix M = Matrix::Zero(n + p, n + m);
+  M.topLeftCorner(n, n) = plant.A;
+  M.topRightCorner(n, m) = plant.B;
+  for (int i = 0; i < p; ++i) {
+    const int out = plant.tracked[static_cast<std::size_t>(i)];
+    M.block(n + i, 0, 1, n) = plant.C.row(out);
+    M.block(n + i, n, 1, m) = plant.D.row(out);
+  }
+  if (!M.allFinite() || !Eigen::FullPivLU<Matrix>(M).isInvertible()) return std::nullopt;
+  const Eigen::PartialPivLU<Matrix> lu(M);
+  Matrix u_ss(m, static_cast<Eigen::Index>(plant.steps.size()));
+  for (std::size_t e = 0; e < plant.steps.size(); ++e) {
+    Vector rhs = Vector::Zero(n + p);
+    rhs.tail(p) = reference_of(plant, static_cast<int>(e));
+    u_ss.col(static_cast<Eigen::Index>(e)) = lu.solve(rhs).tail(m);
+  }
+  if (!u_ss.allFinite()) return std::nullopt;
+  return u_ss;
+}
+
+Matrix steady_inputs(const LqiPlant& plant, const std::optional<Matrix>& from_plant,
+                     const LqiDesign& d) {
+  if (from_plant) return *from_plant;
+  const Eigen::PartialPivLU<Matrix> lu(d.A_closed);
+  Matrix u_ss(plant.m(), static_cast<Eigen::Index>(plant.steps.size()));
+  for (std::size_t e = 0; e < plant.steps.size(); ++e)
+    u_ss.col(static_cast<Eigen::Index>(e)) =
+        d.C_input * lu.solve(-(d.B_closed * reference_of(plant, static_cast<int>(e))));
+  return u_ss;
+}
 
 LqiWeights weights_from_exponents(const LqiPlant& plant, const VectorRef& z) {
   if (z.size() != plant.dimension())
@@ -108,7 +143,8 @@ LqiDesign design_lqi(const LqiPlant& plant, const VectorRef& z) {
   return d;
 }
 
-LqiEvaluator::LqiEvaluator(LqiPlant plant) : plant_(std::move(plant)) {}
+LqiEvaluator::LqiEvaluator(LqiPlant plant)
+    : plant_(std::move(plant)), plant_steady_inputs_(plant_steady_inputs(plant_)) {}
 
 LqiFitness LqiEvaluator::evaluate(const VectorRef& z) const {
   if (z.size() != plant_.dimension())
@@ -152,6 +188,10 @@ LqiFitness LqiEvaluator::evaluate(const LqiDesign& d) const {
 
     // Steady state x_ss = -A_closed^-1 B_closed r; e0 = -x_ss.
     const Eigen::PartialPivLU<Matrix> lu(d.A_closed);
+    // The effort charges u - u_ss (u itself for effort_on "input"); u_k =
+    // input_offset + (transient part), so the offset is input_offset - u_ss.
+    const bool on_input = pl.effort_on == EffortOn::input;
+    const Matrix u_ss = on_input ? Matrix() : steady_inputs(pl, plant_steady_inputs_, d);
     Matrix start(na, experiments);                // Phi^{bL} e0, per experiment
     Matrix error_offset(p, experiments), input_offset(m, experiments);
     for (int e = 0; e < experiments; ++e) {
@@ -160,6 +200,7 @@ LqiFitness LqiEvaluator::evaluate(const LqiDesign& d) const {
       start.col(e) = -x_ss;
       error_offset.col(e) = r - d.C_tracked * x_ss;
       input_offset.col(e) = d.C_input * x_ss;
+      if (!on_input) input_offset.col(e) -= u_ss.col(e);
     }
 
     double itae = 0.0, effort = 0.0;
@@ -227,11 +268,14 @@ LqiFitness fitness_by_simulation(const LqiPlant& plant, const LqiDesign& design)
   out.stable = design.stable;
   out.max_real_eig = design.max_real_eig;
   const double dt = plant.sample_time;
+  const Matrix u_ss = plant.effort_on == EffortOn::input
+                         ? Matrix(Matrix::Zero(plant.m(), static_cast<Eigen::Index>(plant.steps.size())))
+                         : steady_inputs(plant, plant_steady_inputs(plant), design);
   for (int e = 0; e < static_cast<int>(plant.steps.size()); ++e) {
     const auto s = simulate_step(plant, design, e);
     for (int k = 1; k <= plant.samples; ++k) {
       out.itae += dt * s.time(k) * (s.reference - s.tracked.col(k)).cwiseAbs().sum();
-      out.effort += dt * s.inputs.col(k).squaredNorm();
+      out.effort += dt * (s.inputs.col(k) - u_ss.col(e)).squaredNorm();
     }
   }
   out.f = plant.itae_weight * out.itae + plant.effort_weight * out.effort;
@@ -363,12 +407,18 @@ RegistryEntry<Problem> lqi_registry_entry() {
       "LQI weight tuning of a linear plant from a file: ITAE + effort of step experiments "
       "(the helicopter spec's fitness for one LQI loop)",
       {ParameterSpec::text(
-          "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)")},
+           "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)"),
+       ParameterSpec::text("effort_on", "",
+                           "what the effort term charges, overriding the file's fitness.effort_on: "
+                           "\"deviation\" (u - u_ss, the default) or \"input\" (u'u)")},
       [](const Parameters& params) -> std::unique_ptr<Problem> {
         const std::string& path = params.text("plant");
         if (path.empty())
           throw ConfigError("lqi-tuning: option 'plant' (a plant file) is required");
-        return std::make_unique<LqiProblem>(load_plant_file(path));
+        LqiPlant plant = load_plant_file(path);
+        const std::string& on = params.text("effort_on");
+        if (!on.empty()) plant.effort_on = effort_on_from_text("lqi-tuning: option 'effort_on'", on);
+        return std::make_unique<LqiProblem>(std::move(plant));
       });
 }
 

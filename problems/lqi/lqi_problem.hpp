@@ -16,13 +16,22 @@
 // reference r = amplitude on its tracked output and 0 on the others, is
 // discretised exactly (zero-order hold, sample time dt) and sampled at
 // t_k = k dt, k = 1..N, and
-//   F = sum_experiments sum_k dt (l1 t_k ||r - y_t(t_k)||_1 + l2 u(t_k)'u(t_k)).
+//   F = sum_experiments sum_k dt (l1 t_k ||r - y_t(t_k)||_1 + l2 |u(t_k) - u_ss|^2),
+// u_ss the steady input that holds the reference (plant_steady_inputs below):
+// the LQ cost on deviations from the steady state (x_ss, u_ss) =
+// (N_x r, N_u r) of Franklin, Powell & Emami-Naeini, Feedback Control of
+// Dynamic Systems, ch. 7 ("introducing the reference input"), so a plant that
+// needs a steady input (a spring, friction, gravity) is not rewarded for
+// tracking slowly. With the file's fitness.effort_on = "input" (or the
+// problem option effort_on) the term is l2 u(t_k)'u(t_k) instead. Integrating
+// plants have u_ss = 0 exactly, so both give the same F, bit for bit.
 // Checks in the spec's order: (1) no stabilising Riccati solution (solver
 // failure, non-finite P, relative residual above 1e-8 after refinement, or an
 // eigenvalue of A_aug - B_aug K with real part >= 0) => F = 1e7; (2) largest
 // real part of the closed loop's eigenvalues >= -1e-6 => F = 1e6 (1 + max(0,
 // max Re)); (3) otherwise the sum. Any exception or a non-finite sum => 1e7.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -70,10 +79,23 @@ struct LqiFitness {
   Outcome outcome = Outcome::ok;
   double f = 0.0;       // always finite
   double itae = 0.0;    // sum over experiments and samples of dt t_k ||r - y_t||_1
-  double effort = 0.0;  // sum over experiments and samples of dt u'u
+  double effort = 0.0;  // sum over experiments and samples of dt |u - u_ss|^2 (or dt u'u)
   double max_real_eig = 0.0;
   bool stable = false;
 };
+
+// The steady inputs u_ss (m x experiments) that hold each experiment's
+// reference, from the plant alone: [A B; C_t D_t] [x_ss; u_ss] = [0; r]
+// (Franklin, Powell & Emami-Naeini's N_x, N_u), when p = m and that matrix is
+// invertible; nullopt otherwise (the steady state is not the plant's alone,
+// and the effort uses the closed loop's steady input C_input x_ss).
+// Integrating plants give exact zeros here.
+std::optional<control::Matrix> plant_steady_inputs(const LqiPlant& plant);
+// u_ss per experiment for design d: `from_plant` if given, else the closed
+// loop's C_input x_ss.
+control::Matrix steady_inputs(const LqiPlant& plant,
+                              const std::optional<control::Matrix>& from_plant,
+                              const LqiDesign& d);
 
 // Fast fitness: outputs of all experiments by blocks of samples (README.md).
 // Thread-safe; the plant is copied.
@@ -86,6 +108,7 @@ class LqiEvaluator {
 
  private:
   LqiPlant plant_;
+  std::optional<control::Matrix> plant_steady_inputs_;
 };
 
 // Reference simulation, sample by sample (x_{k+1} = Phi x_k + Gamma r from

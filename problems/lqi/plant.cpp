@@ -291,7 +291,13 @@ LqiPlant plant_from_json(const json& document, const std::string& origin) {
   if (document.contains("fitness")) {
     const json& fitness = document.at("fitness");
     if (!fitness.is_object()) w.fail("/fitness", "expected an object, got " + shown(fitness));
-    only_keys(w, fitness, "/fitness", {"itae", "effort"});
+    only_keys(w, fitness, "/fitness", {"itae", "effort", "effort_on"});
+    if (fitness.contains("effort_on")) {
+      const json& on = fitness.at("effort_on");
+      if (!on.is_string() || (on != "deviation" && on != "input"))
+        w.fail("/fitness/effort_on", "must be \"deviation\" or \"input\", got " + shown(on));
+      plant.effort_on = on == "input" ? EffortOn::input : EffortOn::deviation;
+    }
     for (const char* key : {"itae", "effort"}) {
       if (!fitness.contains(key)) continue;
       const std::string path = std::string("/fitness/") + key;
@@ -365,7 +371,18 @@ json plant_to_json(const LqiPlant& plant) {
            {{"groups", groups}, {"fixed_states", fixed_states}, {"fixed_inputs", fixed_inputs}}},
           {"experiments",
            {{"steps", steps}, {"duration", plant.duration}, {"sample_time", plant.sample_time}}},
-          {"fitness", {{"itae", plant.itae_weight}, {"effort", plant.effort_weight}}}};
+          {"fitness",
+           {{"itae", plant.itae_weight},
+            {"effort", plant.effort_weight},
+            {"effort_on", to_string(plant.effort_on)}}}};
 }
+
+EffortOn effort_on_from_text(const std::string& field, const std::string& text) {
+  if (text == "deviation") return EffortOn::deviation;
+  if (text == "input") return EffortOn::input;
+  throw ConfigError(field + " = '" + shorten_for_message(text, 200) + "': must be \"deviation\" or \"input\"");
+}
+
+const char* to_string(EffortOn e) { return e == EffortOn::input ? "input" : "deviation"; }
 
 }  // namespace optbench::lqi

@@ -30,6 +30,13 @@ struct StepExperiment {
   double amplitude = 1.0;  // reference value after the step
 };
 
+// The effort term's signal (fitness.effort_on of the file: "deviation" or
+// "input").
+enum class EffortOn { deviation, input };
+// "deviation" / "input"; ConfigError naming `field` and the text otherwise.
+EffortOn effort_on_from_text(const std::string& field, const std::string& text);
+const char* to_string(EffortOn e);
+
 struct LqiPlant {
   std::string name, source, notes;
   std::vector<std::string> states, inputs, outputs;
@@ -46,6 +53,9 @@ struct LqiPlant {
   int samples = 2000;
   double itae_weight = 1.0;    // l1
   double effort_weight = 1.0;  // l2
+  // What the effort term charges: the deviation u - u_ss from the steady
+  // input that holds the reference (default), or the input u itself.
+  EffortOn effort_on = EffortOn::deviation;
 
   [[nodiscard]] int n() const { return static_cast<int>(states.size()); }
   [[nodiscard]] int m() const { return static_cast<int>(inputs.size()); }

@@ -126,6 +126,25 @@ TEST(HelicopterProblem, ModelLoaderNamesTheBadParameter) {
   std::filesystem::remove(path);
 }
 
+TEST(HelicopterProblem, FixedPointsKeepTheirValuesBitForBit) {
+  // F at two fixed points as recorded (AVX-512 build, GCC 12) before
+  // lqi-tuning's effort moved to u - u_ss: the helicopter's integrating plant
+  // has u_ss = 0 and its F must not move by a bit. Other builds differ from
+  // these at rounding level (control/README.md, "Bits across kernel sets").
+  const auto problem = problem_registry().make("helicopter", nlohmann::json::object());
+  Eigen::VectorXd a(8), b(8);
+  a << 3.2, 3.0, 2.5, -0.5, 1.0, 1.2, 2.0, 0.3;
+  b << 3, 3, 3, 0, 0, 0, 0, 0;
+  const double fa = 0x1.3b9dbdb438641p+2, fb = 0x1.b892d435c09d6p+3;
+#if defined(__AVX512F__) && defined(__GNUC__) && __GNUC__ == 12 && !defined(__clang__)
+  EXPECT_EQ(problem->evaluate(a), fa);
+  EXPECT_EQ(problem->evaluate(b), fb);
+#else
+  EXPECT_NEAR(problem->evaluate(a), fa, 1e-12 * fa);
+  EXPECT_NEAR(problem->evaluate(b), fb, 1e-12 * fb);
+#endif
+}
+
 TEST(HelicopterProblem, BitIdenticalAcrossThreadCounts) {
   const auto problem = problem_registry().make("helicopter", nlohmann::json::object());
   Rng rng(2024);

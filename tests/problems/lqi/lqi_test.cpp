@@ -16,6 +16,7 @@
 #include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/lqi/lqi_problem.hpp"
 #include "optbench/problems/registry.hpp"
+#include "tests/support/checked_run.hpp"
 #include "tests/support/controller_formats.hpp"
 
 namespace {
@@ -61,10 +62,15 @@ TEST(LqiClosedForm, FirstOrderPlantMatchesAnalyticSums) {
   // Chang-Letov: the closed loop is s^2 + alpha1 s + alpha0 with
   // alpha0 = b sqrt(q_i/r), alpha1^2 = 2 alpha0 + a^2 + q_x b^2 / r; the step
   // error e(t) = R (l2 e^{l1 t} - l1 e^{l2 t}) / (l2 - l1) (overdamped: e > 0)
-  // and u = (x' + a x) / b, so ITAE and effort are geometric sums.
+  // and u = (x' + a x) / b, so ITAE and effort are geometric sums. The
+  // steady input is u_ss = a R / b (the c0 term): the default effort charges
+  // u - u_ss, effort_on "input" charges u itself.
   const double a = 2.0, b = 3.0, amplitude = 1.5;
   const LqiPlant plant = plant_from_json(first_order(a, b, amplitude), "test");
   const LqiEvaluator evaluator(plant);
+  LqiPlant on_input = plant;
+  on_input.effort_on = EffortOn::input;
+  const LqiEvaluator input_evaluator(on_input);
   const int n = plant.samples;
   const double dt = plant.sample_time;
   for (const auto& zs : {std::array<double, 3>{0.0, 0.0, 0.0}, {1.0, 0.5, -0.5},
@@ -78,11 +84,12 @@ TEST(LqiClosedForm, FirstOrderPlantMatchesAnalyticSums) {
     const double rho1 = std::exp(l1 * dt), rho2 = std::exp(l2 * dt);
     const double itae = dt * dt * amplitude / (l2 - l1) * (l2 * s1(rho1, n) - l1 * s1(rho2, n));
     const double c0 = a, c1 = (-l1 * l2 - a * l2) / (l2 - l1), c2 = (l1 * l2 + a * l1) / (l2 - l1);
-    const double effort =
-        dt * (amplitude / b) * (amplitude / b) *
-        (c0 * c0 * n + 2.0 * c0 * c1 * s0(rho1, n) + 2.0 * c0 * c2 * s0(rho2, n) +
-         c1 * c1 * s0(rho1 * rho1, n) + 2.0 * c1 * c2 * s0(rho1 * rho2, n) +
-         c2 * c2 * s0(rho2 * rho2, n));
+    const double effort = dt * (amplitude / b) * (amplitude / b) *
+                          (c1 * c1 * s0(rho1 * rho1, n) + 2.0 * c1 * c2 * s0(rho1 * rho2, n) +
+                           c2 * c2 * s0(rho2 * rho2, n));
+    const double input_effort =
+        effort + dt * (amplitude / b) * (amplitude / b) *
+                     (c0 * c0 * n + 2.0 * c0 * c1 * s0(rho1, n) + 2.0 * c0 * c2 * s0(rho2, n));
     const Eigen::Vector3d z(zs[0], zs[1], zs[2]);
     const LqiDesign d = design_lqi(plant, z);
     ASSERT_TRUE(d.ok) << d.failure;
@@ -93,6 +100,9 @@ TEST(LqiClosedForm, FirstOrderPlantMatchesAnalyticSums) {
     EXPECT_NEAR(f.itae, itae, 1e-9 * itae) << zs[0] << " " << zs[1] << " " << zs[2];
     EXPECT_NEAR(f.effort, effort, 1e-9 * effort);
     EXPECT_NEAR(f.f, itae + effort, 1e-9 * (itae + effort));
+    const LqiFitness g = input_evaluator.evaluate(z);
+    EXPECT_EQ(g.itae, f.itae);
+    EXPECT_NEAR(g.effort, input_effort, 1e-9 * input_effort);
     EXPECT_NEAR(f.max_real_eig, l1, 1e-9);
   }
 }
@@ -431,6 +441,112 @@ TEST(LqiExport, EveryFormatCarriesStepMetricsMarginsAndThePlantInputMatrix) {
   EXPECT_EQ(optbench::testing::python_export_content(python, heli::controller_to_python(c),
                                                      "optbench_lqi_export"),
             c);
+}
+
+// A mass on a spring, x'' = -4 x - 0.4 x' + F, tracking x: holding x = r
+// needs the steady force F = 4 r.
+json mass_spring(const std::string& effort_on) {
+  return {{"format", "optbench-lqi-plant/1"},
+          {"states", {"x", "v"}},
+          {"inputs", {"F"}},
+          {"outputs", {"x"}},
+          {"A", {{0.0, 1.0}, {-4.0, -0.4}}},
+          {"B", {{0.0}, {1.0}}},
+          {"C", {{1.0, 0.0}}},
+          {"tracked", {"x"}},
+          {"weights",
+           {{"groups",
+             {{{"name", "q_x"}, {"states", {"x"}}},
+              {{"name", "q_v"}, {"states", {"v"}}},
+              {{"name", "q_int"}, {"states", {"int_x"}}},
+              {{"name", "r"}, {"inputs", {"F"}}}}}}},
+          {"experiments", {{"steps", {{{"output", "x"}, {"amplitude", 1.0}}}}}},
+          {"fitness", {{"effort_on", effort_on}}}};
+}
+
+TEST(LqiEffort, IntegratingPlantsGiveTheSameFBitForBit) {
+  // u_ss = 0 for the example plants (positions and angles), exactly: the
+  // deviation effort is the old u'u effort to the last bit.
+  for (const char* file : {"dc-motor-position.json", "inverted-pendulum-cart.json",
+                           "quadrotor-hover.json"}) {
+    LqiPlant deviation = load_plant_file(plant_path(file));
+    ASSERT_EQ(deviation.effort_on, EffortOn::deviation) << file;
+    const auto u_ss = plant_steady_inputs(deviation);
+    ASSERT_TRUE(u_ss.has_value()) << file;
+    EXPECT_TRUE((u_ss->array() == 0.0).all()) << file;
+    LqiPlant input = deviation;
+    input.effort_on = EffortOn::input;
+    const LqiProblem a(deviation), b(input);
+    const Bounds box = a.bounds();
+    for (int k = 1; k <= 4; ++k) {
+      Eigen::VectorXd z(box.lower.size());
+      for (Eigen::Index i = 0; i < z.size(); ++i) {
+        const double t = std::fmod(0.37 * static_cast<double>((i + 1) * k), 1.0);
+        z(i) = box.lower(i) + t * (box.upper(i) - box.lower(i));
+      }
+      EXPECT_EQ(a.evaluate(z), b.evaluate(z)) << file << " point " << k;
+    }
+  }
+}
+
+TEST(LqiEffort, DeviationEffortIsTheSimulatedSumAboutTheSteadyInput) {
+  const LqiPlant plant = plant_from_json(mass_spring("deviation"), "spring");
+  const auto u_ss = plant_steady_inputs(plant);
+  ASSERT_TRUE(u_ss.has_value());
+  EXPECT_NEAR((*u_ss)(0, 0), 4.0, 1e-12);
+  Eigen::VectorXd z(4);
+  z << 1.0, 0.0, 2.0, -1.0;
+  const LqiDesign d = design_lqi(plant, z);
+  const LqiFitness fast = LqiEvaluator(plant).evaluate(d);
+  const LqiFitness reference = fitness_by_simulation(plant, d);
+  EXPECT_NEAR(fast.effort, reference.effort, 1e-9 * reference.effort);
+  // By hand: the sum of dt (u_k - 4)^2 over the simulated inputs.
+  const LqiStepResponse s = simulate_step(plant, d, 0);
+  double by_hand = 0.0;
+  for (int k = 1; k <= plant.samples; ++k) by_hand += 0.01 * std::pow(s.inputs(0, k) - 4.0, 2);
+  EXPECT_NEAR(fast.effort, by_hand, 1e-9 * by_hand);
+  LqiPlant input = plant;
+  input.effort_on = EffortOn::input;
+  EXPECT_GT(LqiEvaluator(input).evaluate(d).effort, fast.effort + 0.9 * 16.0 * 20.0);
+}
+
+TEST(LqiEffort, ASpringPlantIsNoLongerTunedToTrackSlowly) {
+  // Charged on u'u, the optimiser's best answer holds the input low by
+  // tracking slowly (the slowest closed-loop pole near -0.05 rad/s); charged
+  // on u - u_ss it tracks: the same DE run finds a loop whose slowest pole
+  // is much faster.
+  double slowest[2] = {0.0, 0.0};
+  int i = 0;
+  for (const char* on : {"input", "deviation"}) {
+    const LqiProblem problem(plant_from_json(mass_spring(on), "spring"));
+    const auto run = optbench::testing::checked_run("de", json::object(), problem, 1500, 1);
+    const LqiDesign d = design_lqi(problem.evaluator().plant(), run.result.best_x);
+    ASSERT_TRUE(d.stable) << on;
+    slowest[i++] = d.max_real_eig;
+  }
+  EXPECT_GT(slowest[0], -0.2);
+  EXPECT_LT(slowest[1], -1.0);
+}
+
+TEST(LqiEffort, TheOptionAndTheFileFieldAreChecked) {
+  json bad = mass_spring("absolute");
+  try {
+    (void)plant_from_json(bad, "spring");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/fitness/effort_on"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("absolute"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(plant_from_json(plant_to_json(plant_from_json(mass_spring("input"), "s")), "s").effort_on,
+            EffortOn::input);
+  const json options = {{"plant", plant_path("dc-motor-position.json")}, {"effort_on", "sometimes"}};
+  try {
+    (void)problem_registry().make("lqi-tuning", options);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("effort_on"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sometimes"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
