@@ -2,7 +2,9 @@
 // independent scipy implementation (data/reference.py -> reference.json), the
 // reference simulation; validation messages; penalties; the registry entry.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -547,6 +549,27 @@ TEST(LqiEffort, TheOptionAndTheFileFieldAreChecked) {
     EXPECT_NE(std::string(e.what()).find("effort_on"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("sometimes"), std::string::npos) << e.what();
   }
+}
+
+TEST(LqiRegistry, FilesTheListNamesExist) {
+  // `optbench list` prints the registries' summaries and option help: every
+  // models/... file they name must be in the tree.
+  const std::regex file(R"(models/[A-Za-z0-9_./-]*[A-Za-z0-9_-]\.json)");
+  int named = 0;
+  const auto check = [&](const std::string& text, const std::string& where) {
+    for (std::sregex_iterator it(text.begin(), text.end(), file), end; it != end; ++it) {
+      ++named;
+      EXPECT_TRUE(std::filesystem::exists(source_dir() + "/" + it->str())) << where << ": " << it->str();
+    }
+  };
+  for (const auto& entry : problem_registry().entries()) {
+    check(entry.summary, entry.name);
+    for (const auto& spec : entry.parameters) {
+      check(spec.description, entry.name + "." + spec.name);
+      for (const auto& c : spec.choices) check(c, entry.name + "." + spec.name);
+    }
+  }
+  EXPECT_GT(named, 0);
 }
 
 }  // namespace
