@@ -11,6 +11,7 @@ add_library(optbench_harness STATIC
   directory_lock.cpp
   interrupt.cpp
   run_record.cpp
+  eta.cpp
   job_list.cpp
   runner.cpp
   stats.cpp

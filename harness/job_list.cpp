@@ -19,6 +19,7 @@
 #include "optbench/core/optimizer.hpp"
 #include "optbench/harness/atomic_file.hpp"
 #include "optbench/harness/convergence.hpp"
+#include "optbench/harness/eta.hpp"
 #include "optbench/harness/runner.hpp"
 #include "optbench/harness/version.hpp"
 #include "optbench/optimizers/registry.hpp"
@@ -102,17 +103,23 @@ std::string clock_text(double seconds) {
 }
 
 // Progress on stderr: a redrawn bar on a terminal, plain lines otherwise
-// (at each tenth of the work or every 10 s, so logs stay short). Called
-// under the writer's mutex.
+// (at each tenth of the work or every 10 s, so logs stay short); the ETA is
+// weighted by budget x measured cost per problem (eta.hpp). Called under the
+// writer's mutex.
 class Progress {
  public:
-  Progress(int total, bool quiet) : total_(total), quiet_(quiet), tty_(::isatty(2) == 1) {}
+  Progress(const Suite& suite, const std::vector<Job>& pending, bool quiet)
+      : total_(static_cast<int>(pending.size())),
+        quiet_(quiet),
+        tty_(::isatty(2) == 1),
+        eta_(eta_runs(suite, pending)) {}
 
-  void run_done() {
+  void run_done(const Suite& suite, const Job& job, double run_seconds) {
     ++done_;
+    eta_.finished(job.problem, suite.problems[job.problem].max_evaluations, run_seconds);
     if (quiet_) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
+    const double eta = eta_.remaining_seconds(elapsed);
     if (tty_) {
       if (done_ < total_ && elapsed - last_print_ < 0.1) return;
       constexpr int width = 30;
@@ -138,10 +145,17 @@ class Progress {
   }
 
  private:
+  static std::vector<EtaEstimate::Run> eta_runs(const Suite& suite, const std::vector<Job>& jobs) {
+    std::vector<EtaEstimate::Run> runs;
+    for (const Job& j : jobs) runs.push_back({j.problem, suite.problems[j.problem].max_evaluations});
+    return runs;
+  }
+
   int total_;
   int done_ = 0;
   bool quiet_;
   bool tty_;
+  EtaEstimate eta_;
   Clock::time_point start_ = Clock::now();
   double last_print_ = -1.0;
   int last_tenth_ = 0;
@@ -423,9 +437,9 @@ JobOutcome execute_job(const SuiteInstances& in, const Job& job, const StopFlags
 }
 
 struct RecordWriter::State {
-  State(const fs::path& dir, const Suite& s, int total, bool quiet,
+  State(const fs::path& dir, const Suite& s, const std::vector<Job>& pending, bool quiet,
         std::function<void(const RunRecord&)> callback)
-      : out_dir(dir), suite(s), progress(total, quiet), on_run_written(std::move(callback)) {}
+      : out_dir(dir), suite(s), progress(s, pending, quiet), on_run_written(std::move(callback)) {}
   fs::path out_dir;
   const Suite& suite;
   std::mutex mutex;
@@ -435,9 +449,10 @@ struct RecordWriter::State {
   std::vector<std::pair<std::size_t, std::string>> failures;  // (suite order, text)
 };
 
-RecordWriter::RecordWriter(const fs::path& out_dir, const Suite& suite, int total, bool quiet,
+RecordWriter::RecordWriter(const fs::path& out_dir, const Suite& suite,
+                           const std::vector<Job>& pending, bool quiet,
                            std::function<void(const RunRecord&)> on_run_written)
-    : state_(std::make_unique<State>(out_dir, suite, total, quiet, std::move(on_run_written))) {}
+    : state_(std::make_unique<State>(out_dir, suite, pending, quiet, std::move(on_run_written))) {}
 
 RecordWriter::~RecordWriter() = default;
 
@@ -456,13 +471,20 @@ void RecordWriter::write(const Job& job, const JobOutcome& outcome) {
   } else {
     ++state_->completed;
   }
-  if (state_->on_run_written) {
-    if (outcome.record)
-      state_->on_run_written(*outcome.record);
-    else
-      state_->on_run_written(run_record_from_json(json::parse(outcome.file_text)));
+  std::optional<RunRecord> parsed;
+  const auto record = [&]() -> const RunRecord& {
+    if (outcome.record) return *outcome.record;
+    if (!parsed) parsed = run_record_from_json(json::parse(outcome.file_text));
+    return *parsed;
+  };
+  if (state_->on_run_written) state_->on_run_written(record());
+  // The run's own time for the ETA (a failed run's file may not parse).
+  double run_seconds = 0.0;
+  try {
+    run_seconds = record().wall_seconds;
+  } catch (const std::exception&) {
   }
-  state_->progress.run_done();
+  state_->progress.run_done(state_->suite, job, run_seconds);
 }
 
 void RecordWriter::abandoned() {

@@ -114,7 +114,10 @@ JobOutcome execute_job(const SuiteInstances& instances, const Job& job, const St
 // Thread-safe; in an MPI run only rank 0 has one.
 class RecordWriter {
  public:
-  RecordWriter(const std::filesystem::path& out_dir, const Suite& suite, int total, bool quiet,
+  // `pending`: the jobs to be written (their count and budgets for the
+  // progress display).
+  RecordWriter(const std::filesystem::path& out_dir, const Suite& suite,
+               const std::vector<Job>& pending, bool quiet,
                std::function<void(const RunRecord&)> on_run_written);
   ~RecordWriter();
   RecordWriter(const RecordWriter&) = delete;

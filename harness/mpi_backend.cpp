@@ -392,7 +392,7 @@ MpiOutcome run_suite_mpi(const fs::path& suite_file, const fs::path& out_dir,
   summary.selected = prepared->selected;
   summary.skipped = prepared->skipped;
   summary.stale_temporaries_removed = prepared->stale_temporaries_removed;
-  RecordWriter writer(out_dir, *suite, static_cast<int>(prepared->pending.size()), options.quiet,
+  RecordWriter writer(out_dir, *suite, prepared->pending, options.quiet,
                       options.on_run_written);
   Coordinator coordinator(*instances, writer, flags, session->size);
   coordinator.queue.assign(prepared->pending.begin(), prepared->pending.end());

@@ -67,7 +67,7 @@ RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir
   InterruptGuard signals(options.handle_sigint);
   StopFlags flags;
   flags.external = options.cancel;
-  RecordWriter writer(out_dir, suite, static_cast<int>(prepared.pending.size()), options.quiet,
+  RecordWriter writer(out_dir, suite, prepared.pending, options.quiet,
                       options.on_run_written);
   try {
     run_jobs_on_threads(instances, prepared.pending, writer, flags);
