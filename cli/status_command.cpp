@@ -24,6 +24,7 @@ struct StatusOptions {
   std::string dir;
   std::string suite;
   std::size_t list = 20;
+  bool verbose = false;  // every problem x optimiser cell, complete ones too
 };
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
@@ -72,11 +73,22 @@ int show_status(const StatusOptions& o) {
   for (const auto& p : s.pairs) width = std::max(width, p.problem.size() + p.optimizer.size() + 3);
   std::printf("%-*s %9s %8s %7s %8s\n", static_cast<int>(width), "problem / optimizer", "complete",
               "missing", "failed", "invalid");
-  for (const auto& p : s.pairs)
+  // A summary by default: only the cells that lack something (a suite like
+  // bbob.json has thousands of cells); --verbose lists them all.
+  std::size_t hidden = 0;
+  for (const auto& p : s.pairs) {
+    if (!o.verbose && p.missing + p.failed + p.invalid == 0) {
+      ++hidden;
+      continue;
+    }
     std::printf("%-*s %9d %8d %7d %8d\n", static_cast<int>(width),
                 (p.problem + " / " + p.optimizer).c_str(), p.complete, p.missing, p.failed, p.invalid);
+  }
   std::printf("%-*s %9d %8d %7d %8d\n", static_cast<int>(width), "total", s.complete, s.missing,
               s.failed, s.invalid);
+  if (hidden > 0)
+    std::printf("%zu of %zu problem x optimiser cells complete, not listed (--verbose lists them)\n",
+                hidden, s.pairs.size());
   for (std::size_t i = 0; i < s.incomplete.size() && i < o.list; ++i)
     std::printf("  %s\n", s.incomplete[i].c_str());
   if (s.incomplete.size() > o.list)
@@ -101,6 +113,9 @@ void add_status_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("dir", opts->dir, "results directory (holds suite.json)")->required();
   cmd->add_option("--suite", opts->suite, "also say whether this suite file matches the directory");
   cmd->add_option("--list", opts->list, "list at most N incomplete runs")->capture_default_str();
+  cmd->add_flag("--verbose,-v", opts->verbose,
+                "one line per problem x optimiser, complete ones too (by default only the cells "
+                "that lack runs, and the total)");
   on_chosen(cmd, dispatch, [opts] { return show_status(*opts); });
 }
 

@@ -2,6 +2,9 @@
 # a message naming the option (runs the real binary).
 add_test(NAME cli_usage_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_errors.sh $<TARGET_FILE:optbench>)
+# `optbench status`: a summary by default, every cell with --verbose.
+add_test(NAME cli_status_summary
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/status_summary.sh $<TARGET_FILE:optbench>)
 
 # `optbench schema`: a JSON Schema that accepts suites/*.json and rejects bad parameters.
 find_package(Python3 COMPONENTS Interpreter)
