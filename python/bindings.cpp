@@ -1055,6 +1055,30 @@ PYBIND11_MODULE(_optbench, m) {
             return to_numpy(values);
           },
           py::arg("xs"), "f of each row of an (n, D) array.")
+      .def(
+          "__call__",
+          [](const Problem& p, const py::object& x) -> py::object {
+            // An (n, D) array is a batch; anything else one point.
+            const py::array a = py::array::ensure(x);
+            if (a && a.ndim() == 2) {
+              const Population pop = population_from(x, p.dimension());
+              Eigen::VectorXd values(pop.cols());
+              raise_pending_after(p, [&] {
+                py::gil_scoped_release release;
+                p.evaluate_batch(pop, 0, pop.cols(), values);
+              });
+              return to_numpy(values);
+            }
+            const Vector v = vector_from(x, "x", p.dimension());
+            double value = 0.0;
+            raise_pending_after(p, [&] {
+              py::gil_scoped_release release;
+              value = p.evaluate(v);
+            });
+            return py::float_(value);
+          },
+          py::arg("x"),
+          "problem(x) = f(x) for a point (length D), an array of f for an (n, D) batch.")
       .def("__repr__", [](const Problem& p) {
         return "<optbench.Problem '" + p.name() + "' D=" + std::to_string(p.dimension()) + ">";
       });

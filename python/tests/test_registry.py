@@ -39,6 +39,20 @@ def test_problem_by_name():
         p.evaluate(np.zeros(3))
 
 
+def test_built_in_problems_are_callable():
+    p = optbench.problem("rastrigin", {"dimension": 4})
+    x = np.array([0.5, -1.0, 2.0, 0.25])
+    assert p(x) == p.evaluate(x)
+    assert p([0.0, 0.0, 0.0, 0.0]) == 0.0
+    xs = np.array([[0.0, 0, 0, 0], [1.0, 0, 0, 0]])
+    np.testing.assert_array_equal(p(xs), p.evaluate_batch(xs))
+    with pytest.raises(ValueError, match="expected 4 values"):
+        p(np.zeros(3))
+    h = optbench.problem("helicopter")
+    z = np.array([3.0, 3, 3, 0, 0, 0, 0, 0])
+    assert h(z) == h.evaluate(z)
+
+
 def test_optimizer_by_name_records_effective_parameters():
     o = optbench.optimizer("abc", {"preset": "paper"})
     assert o.name == "abc"
