@@ -133,8 +133,9 @@ def _data_directory():
         return env
     here = _os.path.dirname(_os.path.abspath(__file__))
     # Build tree: BUILD/python/optbench -> BUILD/share/optbench.
-    # Installed: PREFIX/lib/python3/dist-packages/optbench -> PREFIX/share/optbench.
-    for up in (2, 4, 5):
+    # Installed: PREFIX/lib/python3/dist-packages/optbench -> PREFIX/share/optbench;
+    # `pip install --target DIR`: DIR/optbench -> DIR/share/optbench.
+    for up in (2, 4, 5, 1):
         candidate = _os.path.join(here, *([_os.pardir] * up), "share", "optbench")
         if _os.path.isdir(candidate):
             return _os.path.normpath(candidate)
