@@ -6,11 +6,14 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <sstream>
 #include <utility>
 #include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include "optbench/core/errors.hpp"
 
 namespace optbench {
 
@@ -30,8 +33,23 @@ Evaluator::Evaluator(const Problem& problem, Termination termination,
       bounds_(problem.bounds()),
       termination_(termination),
       observers_(observers),
-      options_(options),
-      best_value_(std::numeric_limits<double>::infinity()) {}
+      options_(std::move(options)),
+      best_value_(std::numeric_limits<double>::infinity()) {
+  const Population& x0 = options_.initial_points;
+  if (x0.size() == 0) return;
+  if (x0.rows() != bounds_.dimension())
+    throw ConfigError("x0: the starting points need " + std::to_string(bounds_.dimension()) +
+                      " components each (the problem's dimension), got " +
+                      std::to_string(x0.rows()));
+  for (Eigen::Index j = 0; j < x0.cols(); ++j)
+    for (Eigen::Index i = 0; i < x0.rows(); ++i)
+      if (!(x0(i, j) >= bounds_.lower(i) && x0(i, j) <= bounds_.upper(i))) {
+        std::ostringstream os;
+        os << "x0[" << j << "][" << i << "] = " << x0(i, j) << " is outside the problem's box ["
+           << bounds_.lower(i) << ", " << bounds_.upper(i) << "]";
+        throw ConfigError(os.str());
+      }
+}
 
 // A failure inside a parallel chunk is recorded per candidate: the value slot
 // gets NaN and the message is kept (first by candidate index, so the recorded

@@ -31,6 +31,13 @@ struct EvaluatorOptions {
   // speed and load, which breaks bit-reproducibility across machines: that is
   // why it is off by default.
   double max_evaluation_seconds = 0.0;
+  // Starting points, one per column (D rows, finite, inside the box; the
+  // Evaluator checks them: ConfigError naming x0 and the entry), for the
+  // optimisers that can use them: population optimisers put them first in
+  // their initial population (as many as it holds), CMA-ES starts its first
+  // run's mean at the first one, random search evaluates them first. Empty:
+  // none, and the run is the same as before bit for bit.
+  Population initial_points = Population();
 };
 
 class Evaluator {
@@ -57,6 +64,8 @@ class Evaluator {
   [[nodiscard]] const Vector& best_x() const { return best_x_; }
   [[nodiscard]] const Bounds& bounds() const { return bounds_; }
   [[nodiscard]] const FailureCounts& failure_counts() const { return failure_counts_; }
+  // EvaluatorOptions::initial_points (D x k, k = 0 when none).
+  [[nodiscard]] const Population& initial_points() const { return options_.initial_points; }
 
   // Final record; call once the optimiser has returned.
   RunResult finish();

@@ -21,6 +21,16 @@ void sample_uniform(const Bounds& bounds, Rng& rng, Column&& x) {
     x(j) = rng.uniform(bounds.lower(j), bounds.upper(j));
 }
 
+// The evaluator's starting points (EvaluatorOptions::initial_points) put
+// first in a freshly sampled initial population: columns 0..k-1, k =
+// min(points, population), are replaced; the others keep their uniform
+// samples, so the random stream is the same with or without starting points.
+inline void seed_initial_points(const Evaluator& evaluator, Population& pop) {
+  const Population& x0 = evaluator.initial_points();
+  const Eigen::Index k = std::min(x0.cols(), pop.cols());
+  if (k > 0) pop.leftCols(k) = x0.leftCols(k);
+}
+
 // Componentwise clamp into the box.
 template <class Column>
 void clamp_to(const Bounds& bounds, Column&& x) {

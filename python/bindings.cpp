@@ -550,7 +550,8 @@ void raise_pending(const PythonProblem* problem, PythonObserver& observer) {
 PyResult optimize(const py::object& optimizer_arg, const py::object& problem_arg,
                   std::int64_t budget, const py::object& seed_arg, std::optional<double> target,
                   std::optional<std::int64_t> iterations, const py::object& callback,
-                  int threads, const py::object& params, const py::object& problem_options) {
+                  int threads, const py::object& params, const py::object& problem_options,
+                  const py::object& x0) {
   const auto problem = resolve_problem(problem_arg, problem_options);
   const auto optimizer = resolve_optimizer(optimizer_arg, params);
   Termination termination;
@@ -568,6 +569,16 @@ PyResult optimize(const py::object& optimizer_arg, const py::object& problem_arg
   if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
     throw ConfigError("callback: expected a callable (iteration, evaluations, best) -> bool");
   const auto* python_problem = dynamic_cast<const PythonProblem*>(problem.get());
+  EvaluatorOptions options = evaluation_options(*problem);
+  if (!x0.is_none()) {
+    // One point (D values) or one per row; the Evaluator checks the box.
+    const Eigen::Index d = problem->dimension();
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x0);
+    if (!a || (a.ndim() != 1 && a.ndim() != 2) || a.shape(a.ndim() - 1) != d)
+      throw ConfigError("x0: expected a point of " + std::to_string(d) + " values or an (n, " +
+                        std::to_string(d) + ") array of points");
+    options.initial_points = population_from(x0, d);
+  }
 
   ConvergenceRecorder recorder;
   PythonObserver watcher(python_problem, callback);
@@ -583,8 +594,7 @@ PyResult optimize(const py::object& optimizer_arg, const py::object& problem_arg
     limit_threads(limit, threads);
     py::gil_scoped_release release;
     const auto start = Clock::now();
-    result = run_once(*optimizer, *problem, termination, seed, observers,
-                      evaluation_options(*problem));
+    result = run_once(*optimizer, *problem, termination, seed, observers, options);
     out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
   raise_pending(python_problem, watcher);
@@ -1159,7 +1169,20 @@ PYBIND11_MODULE(_optbench, m) {
       .def_property_readonly("best_x", [](EvaluatorHandle& h) { return to_numpy(h.get().best_x()); })
       .def_property_readonly("dimension", [](EvaluatorHandle& h) { return h.get().bounds().dimension(); })
       .def_property_readonly("lower", [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().lower); })
-      .def_property_readonly("upper", [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().upper); });
+      .def_property_readonly("upper", [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().upper); })
+      .def_property_readonly(
+          "initial_points",
+          [](EvaluatorHandle& h) {
+            // The run's starting points (optimize's x0), one per row; (0, D) if none.
+            const Population& x0 = h.get().initial_points();
+            const Eigen::Index d = h.get().bounds().dimension(), k = x0.cols();
+            py::array_t<double> out({static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(d)});
+            auto view = out.mutable_unchecked<2>();
+            for (Eigen::Index j = 0; j < k; ++j)
+              for (Eigen::Index i = 0; i < d; ++i) view(j, i) = x0(i, j);
+            return out;
+          },
+          "Starting points of the run (optimize's x0), one per row: (0, D) when none.");
 
   py::class_<RngHandle, std::shared_ptr<RngHandle>>(
       m, "Rng",
@@ -1231,7 +1254,7 @@ PYBIND11_MODULE(_optbench, m) {
 
   m.def("_optimize", &optbench::python::optimize, py::arg("optimizer"), py::arg("problem"), py::arg("budget"),
         py::arg("seed"), py::arg("target"), py::arg("iterations"), py::arg("callback"),
-        py::arg("threads"), py::arg("params"), py::arg("problem_options"));
+        py::arg("threads"), py::arg("params"), py::arg("problem_options"), py::arg("x0"));
   m.def("_run_suite", &optbench::python::run_suite, py::arg("source"), py::arg("out"), py::arg("threads"),
         py::arg("resume"), py::arg("only"), py::arg("quiet"), py::arg("python_problems"),
         py::arg("python_optimizers"));

@@ -51,6 +51,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
   Population sources(d, sn);
   for (Eigen::Index i = 0; i < sn; ++i) sample_uniform(bounds, rng, sources.col(i));
+  seed_initial_points(evaluator, sources);
   Eigen::VectorXd values;
   evaluator.evaluate(sources, values);
   std::vector<long> trials(static_cast<std::size_t>(sn), 0);

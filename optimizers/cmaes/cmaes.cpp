@@ -91,8 +91,15 @@ class CmaRun {
     x_.resize(n_, lambda_);
   }
 
-  RunEnd run(Evaluator& evaluator, Rng& rng) {
+  // `start_mean`: the first mean in the problem's coordinates (nullptr: a
+  // uniform draw).
+  RunEnd run(Evaluator& evaluator, Rng& rng, const Vector* start_mean = nullptr) {
     for (Eigen::Index j = 0; j < n_; ++j) mean_(j) = rng.uniform();
+    if (start_mean)  // in the unit box the search runs in
+      for (Eigen::Index j = 0; j < n_; ++j) {
+        const double width = bounds_.upper(j) - bounds_.lower(j);
+        mean_(j) = width > 0.0 ? ((*start_mean)(j) - bounds_.lower(j)) / width : 0.0;
+      }
     const std::int64_t start = evaluator.evaluations();
     Eigen::VectorXd values;
     std::vector<Eigen::Index> order(static_cast<std::size_t>(lambda_));
@@ -303,7 +310,11 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     }
     const std::int64_t before = evaluator.evaluations();
     CmaRun one(bounds, settings, sigma0, resample);
-    const RunEnd end = one.run(evaluator, rng);
+    // The first run starts at the first starting point, if any.
+    const Vector x0 = runs == 0 && evaluator.initial_points().cols() > 0
+                          ? Vector(evaluator.initial_points().col(0))
+                          : Vector();
+    const RunEnd end = one.run(evaluator, rng, x0.size() ? &x0 : nullptr);
     (small ? small_evaluations : large_evaluations) += evaluator.evaluations() - before;
     ++runs;
     if (end == RunEnd::budget) break;

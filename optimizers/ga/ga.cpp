@@ -76,6 +76,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
   Population pop(d, n);
   for (Eigen::Index i = 0; i < n; ++i) sample_uniform(bounds, rng, pop.col(i));
+  seed_initial_points(evaluator, pop);
   Eigen::VectorXd values;
   evaluator.evaluate(pop, values);
 

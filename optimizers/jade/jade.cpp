@@ -32,6 +32,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
   Population pop(d, np);
   for (Eigen::Index i = 0; i < np; ++i) sample_uniform(bounds, rng, pop.col(i));
+  seed_initial_points(evaluator, pop);
   Eigen::VectorXd values;
   evaluator.evaluate(pop, values);
 

@@ -54,9 +54,13 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
   Population pop(d, np);
   Eigen::VectorXd values, f_of, cr_of;
-  // A fresh start: uniform population, every F_i and CR_i at its initial value.
+  // A fresh start: uniform population (the first one with the starting
+  // points), every F_i and CR_i at its initial value.
+  bool first_start = true;
   auto start = [&] {
     for (Eigen::Index i = 0; i < np; ++i) sample_uniform(bounds, rng, pop.col(i));
+    if (first_start) seed_initial_points(evaluator, pop);
+    first_start = false;
     evaluator.evaluate(pop, values);
     f_of = Eigen::VectorXd::Constant(np, params.real("F_init"));
     cr_of = Eigen::VectorXd::Constant(np, params.real("CR_init"));

@@ -61,6 +61,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
   Population pop(d, n_init);
   for (Eigen::Index i = 0; i < n_init; ++i) sample_uniform(bounds, rng, pop.col(i));
+  seed_initial_points(evaluator, pop);
   Eigen::VectorXd values;
   evaluator.evaluate(pop, values);
 

@@ -40,6 +40,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       v(j, i) = std::clamp(0.5 * (rng.uniform(bounds.lower(j), bounds.upper(j)) - x(j, i)),
                            -vlimit(j), vlimit(j));
   }
+  seed_initial_points(evaluator, x);
   Eigen::VectorXd values;
   evaluator.evaluate(x, values);
   Population personal = x;

@@ -17,6 +17,7 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const auto batch = static_cast<Eigen::Index>(params.integer("batch"));
   Population candidates(bounds.dimension(), batch);
   Eigen::VectorXd values;
+  bool first = true;  // the first batch starts with the starting points
   while (!evaluator.should_stop()) {
     // Never draw more than the budget allows, so the stream of a run of N
     // evaluations is a prefix of that of a longer run.
@@ -24,6 +25,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
         std::min<std::int64_t>(batch, std::max<std::int64_t>(1, evaluator.remaining())));
     if (count != candidates.cols()) candidates.resize(bounds.dimension(), count);
     for (Eigen::Index i = 0; i < count; ++i) sample_uniform(bounds, rng, candidates.col(i));
+    if (first) seed_initial_points(evaluator, candidates);
+    first = false;
     evaluator.evaluate(candidates, values);
     evaluator.end_iteration();
   }

@@ -41,7 +41,7 @@ __all__ = [
 
 
 def optimize(optimizer, problem, budget=10000, seed=1, target=None, iterations=None,
-             callback=None, threads=0, params=None, problem_options=None):
+             callback=None, threads=0, params=None, problem_options=None, x0=None):
     """One seeded run, as ``optbench optimize`` does it (bit-identical for the same
     optimiser, problem, budget, target and seed).
 
@@ -53,9 +53,15 @@ def optimize(optimizer, problem, budget=10000, seed=1, target=None, iterations=N
       returning True stops the run (stop reason "observer") at its next
       evaluation.
     threads: 0 for all cores; results do not depend on it.
+    x0: a starting point (D values) or points (an (n, D) array), inside the box,
+      for the optimisers that can use them: the population optimisers (abc, de,
+      ga, jade, jde, lshade, pso) put them first in their initial population
+      (as many as it holds), cmaes starts its first mean at the first point,
+      random evaluates them first; a Python optimiser reads them as
+      ``evaluator.initial_points``. None: the run is the one without x0.
     """
     return _optbench._optimize(optimizer, problem, budget, seed, target, iterations, callback,
-                               threads, params, problem_options)
+                               threads, params, problem_options, x0)
 
 
 class AskTellOptimizer:
