@@ -104,3 +104,42 @@ def test_callback_exception_propagates():
 
     with pytest.raises(RuntimeError, match="stop here"):
         optbench.optimize("de", "sphere", budget=10000, callback=callback)
+
+
+def test_optimize_starts_from_x0():
+    # The optimum of sphere given as the starting point: the first evaluated
+    # point, so the best value is 0 exactly; several points as rows.
+    r = optbench.optimize("de", "sphere", budget=200, seed=3, problem_options={"dimension": 3},
+                          x0=np.zeros(3))
+    assert r.best_value == 0.0
+    without = optbench.optimize("de", "sphere", budget=200, seed=3,
+                                problem_options={"dimension": 3})
+    assert without.best_value > 0.0
+    points = np.array([[1.0, 1.0, 1.0], [0.0, 0.0, 0.0]])
+    r2 = optbench.optimize("pso", "sphere", budget=200, seed=3, problem_options={"dimension": 3},
+                           x0=points)
+    assert r2.best_value == 0.0
+    with pytest.raises(ValueError, match=r"x0\[0\]\[2\] = 500"):
+        optbench.optimize("de", "sphere", budget=50, problem_options={"dimension": 3},
+                          x0=[0.0, 0.0, 500.0])
+    with pytest.raises(ValueError, match="x0: expected a point of 3 values"):
+        optbench.optimize("de", "sphere", budget=50, problem_options={"dimension": 3},
+                          x0=np.zeros(4))
+
+
+def test_python_optimizers_read_x0_from_the_evaluator():
+    seen = []
+
+    class FromStart:
+        name = "from-start"
+        parameters = {}
+
+        def run(self, evaluator, rng):
+            seen.append(evaluator.initial_points.copy())
+            evaluator.evaluate(evaluator.initial_points)
+
+    optbench.optimize(FromStart(), "sphere", budget=5, problem_options={"dimension": 2},
+                      x0=[[0.5, 0.5]])
+    np.testing.assert_array_equal(seen[0], [[0.5, 0.5]])
+    optbench.optimize(FromStart(), "sphere", budget=5, problem_options={"dimension": 2})
+    assert seen[1].shape == (0, 2)
