@@ -274,7 +274,11 @@ std::string controller_to_matlab(const json& controller) {
   out << "% Fields: ctrl.<matrix> (names in ctrl.names.<matrix>), ctrl.weights, ctrl.step_info(k),\n"
       << "% ctrl.margins(k), ctrl.conventions; [] where the JSON export has null.\n"
       << "ctrl = struct();\n";
-  for (const auto& [name, m] : controller.at("matrices").items()) {
+  const json& matrices = controller.at("matrices");
+  for (const auto& [name, m] : matrices.items()) {
+    if (matrices.contains(name + "_matlab"))
+      out << "% " << name << ": integrators x_i' = y - r; " << name
+          << "_matlab is the same gain in MATLAB's lqi sign (x_i' = r - y)\n";
     out << "% " << name << ": rows";
     for (const auto& r : m.at("rows")) out << " " << r.get<std::string>();
     out << "; columns";
@@ -312,7 +316,11 @@ std::string controller_to_python(const json& controller) {
   out << "# ctrl[<matrix>] numpy arrays (names[<matrix>] their rows and columns), meta, weights,\n"
       << "# step_info, margins, conventions as in the JSON export (None where it has null).\n"
       << "import numpy as np\n\nctrl = {}\nnames = {}\n";
-  for (const auto& [name, m] : controller.at("matrices").items()) {
+  const json& matrices = controller.at("matrices");
+  for (const auto& [name, m] : matrices.items()) {
+    if (matrices.contains(name + "_matlab"))
+      out << "# " << name << ": integrators x_i' = y - r; " << name
+          << "_matlab is the same gain in MATLAB's lqi sign (x_i' = r - y)\n";
     out << "ctrl[\"" << name << "\"] = np.array([";
     const auto& values = m.at("values");
     for (std::size_t i = 0; i < values.size(); ++i) {

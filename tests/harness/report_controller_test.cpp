@@ -148,8 +148,8 @@ TEST(ReportController, BestControllersGainsStepMetricsMarginsAndFigure) {
         ASSERT_EQ(info.size(), 3u);
         EXPECT_EQ(info[0]["experiment"], "P_ref_N");
       } else {
-        EXPECT_NE(best["controller"]["step_info_source"].get<std::string>().find("measured by the report"),
-                  std::string::npos);
+        // lqi-tuning's block carries its own step metrics (reference simulation).
+        EXPECT_EQ(best["controller"]["step_info_source"], "the problem's own step experiments");
         ASSERT_EQ(info.size(), 1u);  // one tracked output: the shaft angle
         EXPECT_EQ(info[0]["output"], "theta");
         // LQI: integral action tracks the step exactly.

@@ -191,6 +191,11 @@ TEST(ControllerExport, CarriesStepMetricsWeightsAndThePlantInputMatrix) {
   // Both scripts say so where the gains are written.
   EXPECT_NE(controller_to_matlab(c).find("% Integrator sign: x_i' = y - r"), std::string::npos);
   EXPECT_NE(controller_to_python(c).find("# Integrator sign: x_i' = y - r"), std::string::npos);
+  for (const char* gain : {"K_i", "K", "F"}) {
+    const std::string note = std::string(gain) + ": integrators x_i' = y - r; " + gain + "_matlab";
+    EXPECT_NE(controller_to_matlab(c).find("% " + note), std::string::npos) << gain;
+    EXPECT_NE(controller_to_python(c).find("# " + note), std::string::npos) << gain;
+  }
 }
 
 TEST(ControllerExport, MatlabScriptLoadsOctavesControlPackageBeforeSs) {
