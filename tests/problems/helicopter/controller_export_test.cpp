@@ -198,6 +198,23 @@ TEST(ControllerExport, CarriesStepMetricsWeightsAndThePlantInputMatrix) {
   }
 }
 
+TEST(ControllerExport, LowerGainMarginCrossingsMatchOctavesMargin) {
+  // The baseline design z = [3 3 3 0 0 0 0 0]: only lower gain margins at
+  // lat, lon and ped. GNU Octave's control package (`margin` of each loop
+  // rebuilt from the export) puts their -180 deg crossings at 3.289, 2.771
+  // and 2.974 rad/s (issue 28); the export said 0 there.
+  Eigen::VectorXd z(8);
+  z << 3, 3, 3, 0, 0, 0, 0, 0;
+  const json c = controller_export(mettler_r50(), Weights::from_exponents(z));
+  const double octave[] = {3.289, 2.771, 2.974};
+  for (std::size_t i = 1; i < 4; ++i) {
+    const json& m = c.at("margins")[i];
+    EXPECT_TRUE(m.at("gain_margin_upper").is_null()) << m.at("input");
+    EXPECT_NEAR(m.at("phase_crossover_rad_s").get<double>(), octave[i - 1], 5e-4) << m.at("input");
+    EXPECT_EQ(m.at("phase_crossover_rad_s"), m.at("phase_crossover_lower_rad_s"));
+  }
+}
+
 TEST(ControllerExport, MatlabScriptLoadsOctavesControlPackageBeforeSs) {
   const std::string m = controller_to_matlab(controller_export(mettler_r50(), Weights::from_exponents(tuned_z())));
   const std::size_t guard = m.find("if exist('OCTAVE_VERSION', 'builtin')");
