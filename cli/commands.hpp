@@ -65,6 +65,16 @@ int print_result(const nlohmann::json& result, const std::string& field,
 // error (exit 2), never "not given" (core/file_io.hpp output_name_problem).
 [[nodiscard]] CLI::Validator output_name();
 
+// --export of `evaluate` and `optimize`: writes the "controller" block of a
+// problem's describe() output `details` to `path` in the format its
+// extension names (.json, .m for MATLAB/Octave, .py for numpy);
+// ConfigError naming --export when `problem` has no controller there, the
+// extension is unknown or the file cannot be written. check_export_path
+// checks the extension alone (before the work).
+void export_controller(const std::string& problem, const nlohmann::json& details,
+                       const std::string& path);
+void check_export_path(const std::string& path);
+
 struct CommandEntry {
   std::string name;
   int order;  // position in `optbench --help` (smaller first)
