@@ -74,8 +74,8 @@ RunnerSummary run_suite_serially(const SuiteInstances& instances, const std::fil
   InterruptGuard signals(options.handle_sigint);
   StopFlags flags;
   flags.external = options.cancel;
-  RecordWriter writer(out_dir, instances.suite, static_cast<int>(prepared.pending.size()),
-                      options.quiet, options.on_run_written);
+  RecordWriter writer(out_dir, instances.suite, prepared.pending, options.quiet,
+                      options.on_run_written);
   const ExecutionPlace place{host_name(), 0};
   try {
     for (const Job& job : prepared.pending) {
