@@ -194,6 +194,28 @@ void check_writable(const std::string& field, const std::filesystem::path& path)
   std::filesystem::remove(probe, error);
 }
 
+void create_output_folder(const std::string& field, const std::filesystem::path& dir) {
+  const std::string name = dir.string();
+  if (const std::string problem = output_name_problem(name); !problem.empty())
+    throw ConfigError(field + ": " + problem);
+  std::error_code error;
+  // The deepest part that exists must be a folder (a file in the way is the
+  // user's mistake, not a failure of the machine).
+  for (std::filesystem::path part = dir; !part.empty(); part = part.parent_path()) {
+    if (std::filesystem::exists(part, error)) {
+      if (!std::filesystem::is_directory(part, error))
+        throw ConfigError(field + " = '" + name + "': '" + part.string() +
+                          "' exists and is not a folder");
+      break;
+    }
+    if (part == part.parent_path()) break;
+  }
+  std::filesystem::create_directories(dir, error);
+  if (error)
+    throw ConfigError(field + " = '" + name + "': the folder cannot be created (" +
+                      error.message() + ")");
+}
+
 void remove_written_output(const std::filesystem::path& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;

@@ -71,6 +71,11 @@ std::string output_name_problem(const std::string& name);
 // ConfigError naming `field` and the path.
 void check_writable(const std::string& field, const std::filesystem::path& path);
 
+// Creates the folder `dir` (and its parents) for outputs; ConfigError naming
+// `field` and the path when a part of it exists and is not a folder, or it
+// cannot be created (a read-only or unwritable parent).
+void create_output_folder(const std::string& field, const std::filesystem::path& dir);
+
 // ConfigError naming `field` when `path` exists and is not a regular file or
 // a character device (follows symbolic links). Missing files pass: opening
 // them reports that.

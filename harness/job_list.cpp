@@ -565,7 +565,7 @@ PreparedRun prepare_run(const Suite& suite, const fs::path& out_dir,
   if (options.shard) jobs = shard_jobs(std::move(jobs), *options.shard);
 
   PreparedRun prepared;
-  fs::create_directories(out_dir);
+  create_output_folder("out", out_dir);
   prepared.lock = std::make_unique<DirectoryLock>(out_dir, options.shard);
   check_and_store_suite(suite, out_dir, options.resume);
 

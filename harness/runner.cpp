@@ -48,13 +48,36 @@ void run_jobs_on_threads(const SuiteInstances& instances, const std::vector<Job>
   if (first_error) std::rethrow_exception(first_error);
 }
 
-// The counters, the signal and whether the suite was interrupted, once its
-// jobs have ended.
-void finish_summary(RecordWriter& writer, const RunnerOptions& options, RunnerSummary& summary) {
+// What both back-ends share around their loop over the pending jobs: the
+// thread limit, the signal handlers, the stop flags, the one writer, and the
+// summary once the jobs have ended. `run_jobs(writer, flags)` runs them.
+template <class RunJobs>
+RunnerSummary run_prepared(const PreparedRun& prepared, const Suite& suite,
+                           const std::filesystem::path& out_dir, const RunnerOptions& options,
+                           RunJobs&& run_jobs) {
+  RunnerSummary summary;
+  summary.selected = prepared.selected;
+  summary.skipped = prepared.skipped;
+  summary.stale_temporaries_removed = prepared.stale_temporaries_removed;
+  std::optional<tbb::global_control> limit;
+  if (options.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  static_cast<std::size_t>(options.threads));
+  InterruptGuard signals(options.handle_sigint);
+  StopFlags flags;
+  flags.external = options.cancel;
+  RecordWriter writer(out_dir, suite, prepared.pending, options.quiet, options.on_run_written);
+  try {
+    run_jobs(writer, flags);
+  } catch (...) {
+    writer.finish_progress();
+    throw;
+  }
   writer.finish_progress();
   writer.fill(summary);
   summary.signal = interrupt_signal();
   summary.interrupted = summary.signal != 0 || (options.cancel && options.cancel->load());
+  return summary;
 }
 
 }  // namespace
@@ -63,64 +86,28 @@ RunnerSummary run_suite_serially(const SuiteInstances& instances, const std::fil
                                  const RunnerOptions& options, const JobHooks& hooks,
                                  bool estimate_costs) {
   const PreparedRun prepared = prepare_run(instances.suite, out_dir, options, estimate_costs);
-  RunnerSummary summary;
-  summary.selected = prepared.selected;
-  summary.skipped = prepared.skipped;
-  summary.stale_temporaries_removed = prepared.stale_temporaries_removed;
-  std::optional<tbb::global_control> limit;
-  if (options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism,
-                  static_cast<std::size_t>(options.threads));
-  InterruptGuard signals(options.handle_sigint);
-  StopFlags flags;
-  flags.external = options.cancel;
-  RecordWriter writer(out_dir, instances.suite, prepared.pending, options.quiet,
-                      options.on_run_written);
-  const ExecutionPlace place{host_name(), 0};
-  try {
-    for (const Job& job : prepared.pending) {
-      if (flags.stop()) break;
-      const JobOutcome outcome = execute_job(instances, job, flags, place, hooks);
-      if (outcome.abandoned)
-        writer.abandoned();
-      else
-        writer.write(job, outcome);
-    }
-  } catch (...) {
-    writer.finish_progress();
-    throw;
-  }
-  finish_summary(writer, options, summary);
-  return summary;
+  return run_prepared(prepared, instances.suite, out_dir, options,
+                      [&](RecordWriter& writer, StopFlags& flags) {
+                        const ExecutionPlace place{host_name(), 0};
+                        for (const Job& job : prepared.pending) {
+                          if (flags.stop()) break;
+                          const JobOutcome outcome = execute_job(instances, job, flags, place, hooks);
+                          if (outcome.abandoned)
+                            writer.abandoned();
+                          else
+                            writer.write(job, outcome);
+                        }
+                      });
 }
 
 RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir,
                         const RunnerOptions& options) {
   const PreparedRun prepared = prepare_run(suite, out_dir, options);
   const SuiteInstances instances(suite, options.make_optimizer);
-
-  RunnerSummary summary;
-  summary.selected = prepared.selected;
-  summary.skipped = prepared.skipped;
-  summary.stale_temporaries_removed = prepared.stale_temporaries_removed;
-
-  std::optional<tbb::global_control> limit;
-  if (options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism,
-                  static_cast<std::size_t>(options.threads));
-  InterruptGuard signals(options.handle_sigint);
-  StopFlags flags;
-  flags.external = options.cancel;
-  RecordWriter writer(out_dir, suite, prepared.pending, options.quiet,
-                      options.on_run_written);
-  try {
-    run_jobs_on_threads(instances, prepared.pending, writer, flags);
-  } catch (...) {
-    writer.finish_progress();
-    throw;
-  }
-  finish_summary(writer, options, summary);
-  return summary;
+  return run_prepared(prepared, suite, out_dir, options,
+                      [&](RecordWriter& writer, StopFlags& flags) {
+                        run_jobs_on_threads(instances, prepared.pending, writer, flags);
+                      });
 }
 
 std::string failure_report(const RunnerSummary& summary, std::size_t max_listed) {

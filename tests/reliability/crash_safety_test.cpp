@@ -186,17 +186,16 @@ TEST(CrashSafety, OutputPathThroughAFileFailsBeforeAnyRun) {
   write_text(suite, crash_suite().dump(2));
   write_text(root / "not-a-directory", "x");
   const fs::path out = root / "not-a-directory" / "results";
-  const auto start = Clock::now();
   const int status =
       wait_status(spawn({"run", suite.string(), "--out", out.string(), "--quiet"}, root / "log"));
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const std::string log = read_text(root / "log");
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 0) << log;
+  // A configuration error (exit 2), found before any run: no run was
+  // computed, so none is reported written (a time limit would say the same
+  // less reliably: scheduling can stretch any run).
+  EXPECT_EQ(WEXITSTATUS(status), 2) << log;
   EXPECT_NE(log.find("not-a-directory"), std::string::npos) << "error must name the path: " << log;
   EXPECT_EQ(log.find("runs written"), std::string::npos) << log;
-  // No run was computed: a full suite takes far longer than failing does.
-  EXPECT_LT(seconds, 5.0);
   EXPECT_EQ(read_text(root / "not-a-directory"), "x");
   fs::remove_all(root);
 }
