@@ -1,14 +1,23 @@
 #pragma once
-// Shared helpers of the two translation units of the `_optbench` extension:
+// Shared helpers of the translation units of the `_optbench` extension:
 // JSON <-> Python conversion (through Python's json module, so every JSON
-// value maps to the dict/list/str/float/int/bool/None a Python user expects)
-// and numpy views of Eigen data.
+// value maps to the dict/list/str/float/int/bool/None a Python user expects),
+// numpy copies of Eigen data, the arguments several files resolve, and the
+// bind_<concept> function of each file.
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <tbb/global_control.h>
+
+#include "optbench/core/optimizer.hpp"
+#include "optbench/core/parameters.hpp"
 #include "optbench/core/types.hpp"
 
 namespace optbench::python {
@@ -23,9 +32,40 @@ py::object from_json(const nlohmann::json& value);
 
 // Copies into a new numpy array.
 py::array_t<double> to_numpy(const Vector& v);
+py::array_t<std::int64_t> to_numpy(const std::vector<std::int64_t>& v);
+py::array_t<double> to_numpy(const std::vector<double>& v);
 // A 1-D float array of `size` entries (any array-like); ValueError naming `field` otherwise.
 Vector vector_from(py::handle value, const std::string& field, Eigen::Index size = -1);
 
+// Population (D x n, column-major) from an (n, D) array or one (D,) vector.
+Population population_from(py::handle value, Eigen::Index dimension);
+
+// A seed in [0, 2^64) from a Python int; ConfigError naming `seed` otherwise.
+std::uint64_t seed_from(const py::object& seed);
+// An optimiser given by name (with `params`), as an optbench.Optimizer, or
+// as an object with run(evaluator, rng) (bindings_optimizers.cpp).
+std::shared_ptr<Optimizer> resolve_optimizer(const py::object& optimizer, const py::object& params);
+// Limits TBB to `threads` (0: no limit) for as long as `limit` lives.
+void limit_threads(std::optional<tbb::global_control>& limit, int threads);
+
+// A registry's entries as a list of {name, summary, parameters}.
+py::list registry_list(const auto& registry) {
+  py::list out;
+  for (const auto& e : registry.entries()) {
+    py::dict d;
+    d["name"] = e.name;
+    d["summary"] = e.summary;
+    d["parameters"] = from_json(specs_to_json(e.parameters));
+    out.append(d);
+  }
+  return out;
+}
+
+void bind_problems(py::module_& m);    // bindings_problems.cpp
+void bind_optimizers(py::module_& m);  // bindings_optimizers.cpp
+void bind_runs(py::module_& m);        // bindings_runs.cpp
+void bind_suites(py::module_& m);      // bindings_suites.cpp
+void bind_results(py::module_& m);     // bindings_results.cpp
 void bind_control(py::module_& m);     // bindings_control.cpp
 void bind_helicopter(py::module_& m);  // bindings_control.cpp
 void bind_ask_tell(py::module_& m);    // bindings_ask_tell.cpp
