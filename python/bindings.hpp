@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "optbench/core/optimizer.hpp"
 #include "optbench/core/parameters.hpp"
 #include "optbench/core/types.hpp"
+#include "optbench/python/dict_fields.hpp"
 
 namespace optbench::python {
 
@@ -50,14 +52,12 @@ void limit_threads(std::optional<tbb::global_control>& limit, int threads);
 
 // A registry's entries as a list of {name, summary, parameters}.
 py::list registry_list(const auto& registry) {
+  using Entry = std::decay_t<decltype(*registry.entries().begin())>;
+  const auto fields = dict_fields(
+      DictField{"name", &Entry::name}, DictField{"summary", &Entry::summary},
+      DictField{"parameters", [](const Entry& e) { return from_json(specs_to_json(e.parameters)); }});
   py::list out;
-  for (const auto& e : registry.entries()) {
-    py::dict d;
-    d["name"] = e.name;
-    d["summary"] = e.summary;
-    d["parameters"] = from_json(specs_to_json(e.parameters));
-    out.append(d);
-  }
+  for (const auto& e : registry.entries()) out.append(to_dict(e, fields));
   return out;
 }
 

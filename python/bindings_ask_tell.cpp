@@ -28,6 +28,13 @@ namespace optbench::python {
 
 namespace {
 
+const auto run_result_fields = dict_fields(
+    DictField{"best_x", [](const RunResult& r) { return to_numpy(r.best_x); }},
+    DictField{"best_value", &RunResult::best_value}, DictField{"evaluations", &RunResult::evaluations},
+    DictField{"iterations", &RunResult::iterations},
+    DictField{"stop_reason", [](const RunResult& r) { return std::string(to_string(r.stop_reason)); }},
+    DictField{"failures", &RunResult::failed_evaluations}, DictField{"first_failure", &RunResult::first_failure});
+
 // Owns the optimiser for as long as the run (declared first: destroyed last).
 class PyAskTell {
  public:
@@ -83,15 +90,7 @@ class PyAskTell {
       py::gil_scoped_release release;
       r = run_->result();
     }
-    py::dict d;
-    d["best_x"] = to_numpy(r.best_x);
-    d["best_value"] = r.best_value;
-    d["evaluations"] = r.evaluations;
-    d["iterations"] = r.iterations;
-    d["stop_reason"] = std::string(to_string(r.stop_reason));
-    d["failures"] = r.failed_evaluations;
-    d["first_failure"] = r.first_failure;
-    return d;
+    return to_dict(r, run_result_fields);
   }
 
   [[nodiscard]] Eigen::Index dimension() const { return dimension_; }

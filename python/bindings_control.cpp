@@ -19,15 +19,18 @@ namespace {
 
 using control::Matrix;
 
-py::dict care_dict(const control::CareSolution& s) {
-  py::dict d;
-  d["P"] = s.P;
-  d["relative_residual"] = s.relative_residual;
-  d["closed_loop_max_real"] = s.closed_loop_max_real;
-  d["sign_iterations"] = s.sign_iterations;
-  d["refinement_steps"] = s.refinement_steps;
-  return d;
-}
+using control::CareSolution;
+using control::StateSpace;
+
+constexpr auto care_fields = dict_fields(
+    DictField{"P", &CareSolution::P}, DictField{"relative_residual", &CareSolution::relative_residual},
+    DictField{"closed_loop_max_real", &CareSolution::closed_loop_max_real},
+    DictField{"sign_iterations", &CareSolution::sign_iterations},
+    DictField{"refinement_steps", &CareSolution::refinement_steps});
+constexpr auto state_space_fields = dict_fields(DictField{"A", &StateSpace::A}, DictField{"B", &StateSpace::B},
+                                                DictField{"C", &StateSpace::C}, DictField{"D", &StateSpace::D});
+
+py::dict care_dict(const CareSolution& s) { return to_dict(s, care_fields); }
 
 // A gain (LQR's K, Kalman's L) with the Riccati solution it came from.
 py::dict gain_dict(const control::CareSolution& riccati, const char* name, const Matrix& gain) {
@@ -36,14 +39,7 @@ py::dict gain_dict(const control::CareSolution& riccati, const char* name, const
   return d;
 }
 
-py::dict state_space_dict(const control::StateSpace& s) {
-  py::dict d;
-  d["A"] = s.A;
-  d["B"] = s.B;
-  d["C"] = s.C;
-  d["D"] = s.D;
-  return d;
-}
+py::dict state_space_dict(const StateSpace& s) { return to_dict(s, state_space_fields); }
 
 // A design with the model it was made for (the LQG/LTR functions need both).
 struct PyDesign {
@@ -89,16 +85,21 @@ const char* outcome_name(heli::Fitness::Outcome o) {
   return "unknown";
 }
 
-py::dict fitness_dict(const heli::Fitness& f) {
-  py::dict d;
-  d["f"] = f.f;
-  d["itae"] = f.itae;
-  d["effort"] = f.effort;
-  d["stable"] = f.stable;
-  d["outcome"] = outcome_name(f.outcome);
-  d["max_real_eig"] = f.max_real_eig;
-  return d;
-}
+const auto fitness_fields = dict_fields(
+    DictField{"f", &heli::Fitness::f}, DictField{"itae", &heli::Fitness::itae},
+    DictField{"effort", &heli::Fitness::effort}, DictField{"stable", &heli::Fitness::stable},
+    DictField{"outcome", [](const heli::Fitness& f) { return outcome_name(f.outcome); }},
+    DictField{"max_real_eig", &heli::Fitness::max_real_eig});
+const auto step_response_fields = dict_fields(
+    DictField{"time", &heli::StepResponse::time}, DictField{"states", &heli::StepResponse::states},
+    DictField{"position",
+              [](const heli::StepResponse& s) { return Matrix(s.states.middleRows(heli::position_offset, 3)); }},
+    DictField{"inputs", &heli::StepResponse::inputs});
+constexpr auto loop_recovery_fields = dict_fields(
+    DictField{"omega", &heli::LoopRecovery::omega}, DictField{"loop", &heli::LoopRecovery::loop},
+    DictField{"target", &heli::LoopRecovery::target}, DictField{"gap", &heli::LoopRecovery::gap});
+
+py::dict fitness_dict(const heli::Fitness& f) { return to_dict(f, fitness_fields); }
 
 }  // namespace
 
@@ -265,11 +266,7 @@ void bind_helicopter(py::module_& parent) {
           py::gil_scoped_release release;
           s = heli::simulate_step(d.design, axis, duration, dt);
         }
-        py::dict out;
-        out["time"] = s.time;
-        out["states"] = s.states;
-        out["position"] = Matrix(s.states.middleRows(heli::position_offset, 3));
-        out["inputs"] = s.inputs;
+        py::dict out = to_dict(s, step_response_fields);
         out["axis"] = axis;
         return out;
       },
@@ -308,13 +305,7 @@ void bind_helicopter(py::module_& parent) {
   m.def(
       "loop_recovery",
       [](const PyDesign& d, double rho, const control::Vector& omega) {
-        const auto r = heli::loop_recovery(d.model, d.design, rho, omega);
-        py::dict out;
-        out["omega"] = r.omega;
-        out["loop"] = r.loop;
-        out["target"] = r.target;
-        out["gap"] = r.gap;
-        return out;
+        return to_dict(heli::loop_recovery(d.model, d.design, rho, omega), loop_recovery_fields);
       },
       py::arg("design"), py::arg("rho"), py::arg("omega"),
       "Singular values of K_LQG G and of the target loop over omega, and their gap.");

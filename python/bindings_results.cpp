@@ -18,6 +18,10 @@ namespace optbench::python {
 
 namespace {
 
+const auto report_outcome_fields = dict_fields(
+    DictField{"markdown", [](const ReportOutcome& o) { return o.markdown.string(); }},
+    DictField{"figures", &ReportOutcome::figures}, DictField{"figure_error", &ReportOutcome::figure_error});
+
 // ------------------------------------------------------------------ results
 
 // Every complete run record of DIR as columns (the CSV export's columns).
@@ -133,11 +137,7 @@ void bind_results(py::module_& m) {
           py::gil_scoped_release release;
           outcome = write_report(dir, options);
         }
-        py::dict d;
-        d["markdown"] = outcome.markdown.string();
-        d["figures"] = outcome.figures;
-        d["figure_error"] = outcome.figure_error;
-        return d;
+        return to_dict(outcome, report_outcome_fields);
       },
       py::arg("dir"), py::arg("plots"), py::arg("python"), py::arg("plot_script"));
   m.def(

@@ -29,6 +29,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr auto failure_count_fields = dict_fields(
+    DictField{"exceptions", &FailureCounts::exceptions}, DictField{"not_a_number", &FailureCounts::not_a_number},
+    DictField{"infinite", &FailureCounts::infinite}, DictField{"time_limit", &FailureCounts::time_limit});
+
 // --------------------------------------------------------------------- runs
 
 struct PyResult {
@@ -154,14 +158,7 @@ void bind_runs(py::module_& m) {
       .def_property_readonly("failures", [](const PyResult& r) { return r.result.failed_evaluations; })
       .def_property_readonly("first_failure", [](const PyResult& r) { return r.result.first_failure; })
       .def_property_readonly("failure_counts",
-                             [](const PyResult& r) {
-                               py::dict d;
-                               d["exceptions"] = r.failure_counts.exceptions;
-                               d["not_a_number"] = r.failure_counts.not_a_number;
-                               d["infinite"] = r.failure_counts.infinite;
-                               d["time_limit"] = r.failure_counts.time_limit;
-                               return d;
-                             })
+                             [](const PyResult& r) { return to_dict(r.failure_counts, failure_count_fields); })
       .def_readonly("wall_seconds", &PyResult::wall_seconds)
       .def_property_readonly("trace_evaluations", [](const PyResult& r) { return to_numpy(r.trace.evaluations); })
       .def_property_readonly("trace_best", [](const PyResult& r) { return to_numpy(r.trace.best); })

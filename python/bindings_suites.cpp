@@ -233,17 +233,17 @@ RunnerSummary run_python_suite(PythonSuite& ps, const std::filesystem::path& out
 }
 
 
+constexpr auto runner_summary_fields = dict_fields(
+    DictField{"selected", &RunnerSummary::selected}, DictField{"skipped", &RunnerSummary::skipped},
+    DictField{"completed", &RunnerSummary::completed}, DictField{"failed", &RunnerSummary::failed},
+    DictField{"abandoned", &RunnerSummary::abandoned}, DictField{"failures", &RunnerSummary::failures},
+    DictField{"interrupted", &RunnerSummary::interrupted});
+
+// {out, then the summary's fields}.
 py::dict summary_dict(const RunnerSummary& s, const std::filesystem::path& out) {
   py::dict d;
   d["out"] = out.string();
-  d["selected"] = s.selected;
-  d["skipped"] = s.skipped;
-  d["completed"] = s.completed;
-  d["failed"] = s.failed;
-  d["abandoned"] = s.abandoned;
-  d["failures"] = s.failures;
-  d["interrupted"] = s.interrupted;
-  return d;
+  return to_dict(s, runner_summary_fields, d);
 }
 
 py::dict run_suite(const py::object& source, const std::string& out, int threads, bool resume,
