@@ -1,12 +1,10 @@
 // `optbench sysid generate|identify|validate`: system identification from
 // hover flight records (Ma, Wu & Ding 2017, section 2). See problems/sysid/README.md.
+// The command parses its options, calls problems/sysid/ and prints the report
+// that problems/sysid/report.hpp builds, with its own arguments and the build.
 #include <csignal>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +20,7 @@
 #include "optbench/optimizers/registry.hpp"
 #include "optbench/problems/sysid/generator.hpp"
 #include "optbench/problems/sysid/identification.hpp"
+#include "optbench/problems/sysid/report.hpp"
 
 namespace optbench::cli {
 
@@ -57,8 +56,6 @@ struct ValidateOptions {
   int passes = 1;
 };
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 // SIGINT and SIGTERM (harness/interrupt.hpp) end a sysid command as they end
 // `optbench run`: the work stops at the next check (each global-search
 // evaluation, each Levenberg-Marquardt iteration, each record), nothing is
@@ -81,24 +78,6 @@ class StopOnInterrupt final : public Observer {
   [[nodiscard]] bool wants_stop() const override { return interrupt_requested(); }
 };
 
-
-// Relative error of every identified parameter against a known truth.
-nlohmann::json parameter_errors(const heli::Model& identified, const heli::Model& truth) {
-  nlohmann::json out = nlohmann::json::object();
-  double worst = 0.0;
-  std::string worst_name;
-  for (auto name : heli::parameter_names) {
-    const double t = truth.get(name), e = identified.get(name);
-    const double rel = t != 0.0 ? (e - t) / std::abs(t) : e - t;
-    out[std::string(name)] = {{"true", t}, {"identified", e}, {"relative_error", rel}};
-    if (std::abs(rel) > worst) {
-      worst = std::abs(rel);
-      worst_name = name;
-    }
-  }
-  return {{"parameters", out}, {"max_abs_relative_error", worst}, {"worst_parameter", worst_name}};
-}
-
 std::vector<sysid::SubModel> parse_submodel_list(const std::string& text) {
   std::vector<sysid::SubModel> out;
   std::stringstream in(text);
@@ -114,15 +93,12 @@ int run_generate(const GenerateOptions& o) {
   if (o.out_dir.empty()) throw ConfigError("--out: an output directory is required");
   fs::create_directories(o.out_dir);
   const auto records = sysid::generate_flight_records(model, o.generator);
-  nlohmann::json files = nlohmann::json::array();
-  std::vector<std::string> written;
+  std::vector<std::string> files, written;
   const std::string truth_path = (fs::path(o.out_dir) / "true-model.json").string();
   try {
     check_interrupt();
     for (std::size_t i = 0; i < records.size(); ++i) {
-      std::ostringstream name;
-      name << "record-" << std::setw(2) << std::setfill('0') << i + 1 << ".csv";
-      const std::string path = (fs::path(o.out_dir) / name.str()).string();
+      const std::string path = (fs::path(o.out_dir) / sysid::record_file_name(i)).string();
       sysid::write_flight_record(records[i], path);
       written.push_back(path);
       files.push_back(path);
@@ -136,23 +112,8 @@ int run_generate(const GenerateOptions& o) {
     for (const auto& path : written) remove_written_output(path);
     throw;
   }
-  const auto& g = o.generator;
-  nlohmann::json out{{"records", files},
-                     {"true_model", truth_path},
-                     {"options",
-                      {{"records", g.records},
-                       {"duration_s", g.duration},
-                       {"rate_hz", g.rate},
-                       {"seed", g.seed},
-                       {"noise", g.noise},
-                       {"vibration_hz", g.vibration_hz},
-                       {"pilot_delay_s", g.pilot_delay},
-                       {"excitation", g.excitation}}},
-                     {"sensor_noise_sigma_at_noise_1", sysid::sensor_noise_sigma()},
-                     {"vibration_amplitude_at_noise_1", sysid::vibration_amplitude()},
-                     {"channels", std::vector<std::string>(sysid::measured_columns.begin(),
-                                                           sysid::measured_columns.end())},
-                     {"build", build_info()}};
+  nlohmann::json out = sysid::generate_report(files, truth_path, o.generator);
+  out["build"] = build_info();
   write_file_atomically(fs::path(o.out_dir) / "generator.json", out.dump(2) + "\n");
   std::cout << out.dump(2) << "\n";
   return 0;
@@ -194,16 +155,8 @@ int run_identify(const IdentifyCliOptions& o) {
                  std::to_string(o.budget) + " on " + o.search_cost + ", LM on " + o.refine_cost +
                  ", " + std::to_string(o.passes) + " smoothing passes, seed " +
                  std::to_string(o.seed) + ")";
-  std::string from_prior;
-  for (auto name : heli::parameter_names) {
-    bool identified = false;
-    for (auto s : options.stages)
-      for (auto n : sysid::submodel_parameters(s)) identified = identified || n == name;
-    if (!identified) from_prior += (from_prior.empty() ? "" : " ") + std::string(name);
-  }
-  model.notes = from_prior.empty() ? "all 25 parameters identified"
-                                   : "taken from the prior model '" + options.prior.name +
-                                         "', not identified: " + from_prior;
+  const std::string from_prior = sysid::parameters_not_identified(options.stages);
+  model.notes = sysid::identified_model_notes(from_prior, options.prior.name);
   // The identification is never thrown away: when the write fails after
   // all, the model goes to stdout with the rest and the exit status is 1.
   std::string write_error;
@@ -216,28 +169,6 @@ int run_identify(const IdentifyCliOptions& o) {
     if (write_error.empty()) remove_written_output(o.out_model);
     throw_interrupted();
   }
-  nlohmann::json stages = nlohmann::json::array();
-  for (const auto& s : report.stages) {
-    nlohmann::json params = nlohmann::json::object();
-    for (std::size_t i = 0; i < s.names.size(); ++i) {
-      const auto k = static_cast<Eigen::Index>(i);
-      params[s.names[i]] = {{"search", s.search_x(k)},
-                            {"value", s.refined.x(k)},
-                            {"standard_error", finite_or_null(s.refined.standard_errors(k))}};
-    }
-    stages.push_back({{"sub_model", std::string(sysid::to_string(s.sub_model))},
-                      {"search_value", s.search_value},
-                      {"search_lm_cost", s.search_refined.cost},
-                      {"search_lm_iterations", s.search_refined.iterations},
-                      {"refined_initial_cost", s.refined.initial_cost},
-                      {"refined_cost", s.refined.cost},
-                      {"lm_iterations", s.refined.iterations},
-                      {"lm_residual_evaluations", s.refined.residual_evaluations},
-                      {"lm_stop", s.refined.stop_reason},
-                      {"sigma2", s.refined.sigma2},
-                      {"at_bound", s.refined.at_bound},
-                      {"parameters", params}});
-  }
   nlohmann::json out{{"model_file", o.out_model},
                      {"records", sysid::resolve_record_paths(o.records)},
                      {"optimizer", o.optimizer},
@@ -248,10 +179,10 @@ int run_identify(const IdentifyCliOptions& o) {
                      {"search_cost", o.search_cost},
                      {"refine_cost", o.refine_cost},
                      {"from_prior", from_prior},
-                     {"stages", stages},
+                     {"stages", sysid::stages_report(report.stages)},
                      {"build", build_info()}};
   if (!o.true_model_file.empty())
-    out["versus_true_model"] = parameter_errors(model, heli::load_model_file(o.true_model_file));
+    out["versus_true_model"] = sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
   if (!write_error.empty()) {
     out["model_file"] = nullptr;
     out["model"] = heli::model_to_json(model);
@@ -274,38 +205,16 @@ int run_validate(const ValidateOptions& o) {
   } catch (const sysid::Interrupted&) {
     throw_interrupted();
   }
-  nlohmann::json per_record = nlohmann::json::array();
-  std::map<std::string, double> sum;
-  for (const auto& r : results) {
-    nlohmann::json fits = nlohmann::json::object();
-    for (const auto& f : r.fits) {
-      fits[f.channel] = finite_or_null(f.fit_percent);
-      sum[f.channel] += f.fit_percent;
-    }
-    per_record.push_back({{"record", r.origin}, {"fit_percent", fits}});
-  }
-  nlohmann::json mean = nlohmann::json::object();
-  for (const auto& [k, v] : sum) mean[k] = finite_or_null(v / static_cast<double>(results.size()));
-  nlohmann::json out{{"model_file", o.model_file},
-                     {"smoothing_passes", o.passes},
-                     {"fit_definition", "100 (1 - ||y - yhat|| / ||y - mean y||), output-error "
-                                        "simulation with the recorded inputs"},
-                     {"records", per_record},
-                     {"mean_fit_percent", mean},
-                     {"build", build_info()}};
+  nlohmann::json out = sysid::validation_report(results);
+  out["model_file"] = o.model_file;
+  out["smoothing_passes"] = o.passes;
+  out["build"] = build_info();
   if (!o.true_model_file.empty())
-    out["versus_true_model"] = parameter_errors(model, heli::load_model_file(o.true_model_file));
+    out["versus_true_model"] = sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
   if (!o.trace_out.empty()) {
     check_interrupt();
     TextFile trace(o.trace_out);
-    trace << "# " << results.front().origin << ", model " << o.model_file << "\n";
-    trace << "time,phi_measured,phi_model,theta_measured,theta_model,r_measured,r_model\n";
-    trace << std::setprecision(9);
-    const auto& t = results.front().figure_trace;
-    for (Eigen::Index k = 0; k < t.rows(); ++k) {
-      for (Eigen::Index c = 0; c < t.cols(); ++c) trace << (c ? "," : "") << t(k, c);
-      trace << "\n";
-    }
+    trace << sysid::validation_trace_csv(results.front(), o.model_file);
     trace.commit();
     if (interrupt_requested()) {  // arrived during the write: take the trace back
       remove_written_output(o.trace_out);

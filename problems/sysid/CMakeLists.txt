@@ -9,6 +9,7 @@ add_library(optbench_sysid STATIC
   generator.cpp
   levenberg_marquardt.cpp
   identification.cpp
+  report.cpp
   sysid_problem.cpp)
 target_link_libraries(optbench_sysid PUBLIC optbench_core optbench_heli_model optbench_control
   PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
