@@ -13,6 +13,32 @@
 
 namespace optbench::python {
 
+namespace {
+
+// f at one point (D values) and f of each row of an (n, D) array, computed
+// without the GIL; a pending error of a Python problem is raised afterwards.
+double value_at(const Problem& p, const py::object& x) {
+  const Vector v = vector_from(x, "x", p.dimension());
+  double value = 0.0;
+  raise_pending_after(p, [&] {
+    py::gil_scoped_release release;
+    value = p.evaluate(v);
+  });
+  return value;
+}
+
+py::array_t<double> values_of_rows(const Problem& p, const py::object& xs) {
+  const Population pop = population_from(xs, p.dimension());
+  Eigen::VectorXd values(pop.cols());
+  raise_pending_after(p, [&] {
+    py::gil_scoped_release release;
+    p.evaluate_batch(pop, 0, pop.cols(), values);
+  });
+  return to_numpy(values);
+}
+
+}  // namespace
+
 void bind_problems(py::module_& m) {
   m.def("problems", [] { return registry_list(problem_registry()); },
         "Every built-in problem: name, summary, option specs.");
@@ -27,49 +53,19 @@ void bind_problems(py::module_& m) {
       .def_property_readonly("known_optimum", &Problem::known_optimum)
       .def(
           "evaluate",
-          [](const Problem& p, const py::object& x) {
-            const Vector v = vector_from(x, "x", p.dimension());
-            double value = 0.0;
-            raise_pending_after(p, [&] {
-              py::gil_scoped_release release;
-              value = p.evaluate(v);
-            });
-            return value;
-          },
+          [](const Problem& p, const py::object& x) { return value_at(p, x); },
           py::arg("x"), "f(x), as the problem computes it (no penalty, no counting).")
       .def(
           "evaluate_batch",
-          [](const Problem& p, const py::object& xs) {
-            const Population pop = population_from(xs, p.dimension());
-            Eigen::VectorXd values(pop.cols());
-            raise_pending_after(p, [&] {
-              py::gil_scoped_release release;
-              p.evaluate_batch(pop, 0, pop.cols(), values);
-            });
-            return to_numpy(values);
-          },
+          [](const Problem& p, const py::object& xs) { return values_of_rows(p, xs); },
           py::arg("xs"), "f of each row of an (n, D) array.")
       .def(
           "__call__",
           [](const Problem& p, const py::object& x) -> py::object {
             // An (n, D) array is a batch; anything else one point.
             const py::array a = py::array::ensure(x);
-            if (a && a.ndim() == 2) {
-              const Population pop = population_from(x, p.dimension());
-              Eigen::VectorXd values(pop.cols());
-              raise_pending_after(p, [&] {
-                py::gil_scoped_release release;
-                p.evaluate_batch(pop, 0, pop.cols(), values);
-              });
-              return to_numpy(values);
-            }
-            const Vector v = vector_from(x, "x", p.dimension());
-            double value = 0.0;
-            raise_pending_after(p, [&] {
-              py::gil_scoped_release release;
-              value = p.evaluate(v);
-            });
-            return py::float_(value);
+            if (a && a.ndim() == 2) return values_of_rows(p, x);
+            return py::float_(value_at(p, x));
           },
           py::arg("x"),
           "problem(x) = f(x) for a point (length D), an array of f for an (n, D) batch.")
