@@ -101,6 +101,12 @@ constexpr auto loop_recovery_fields = dict_fields(
 
 py::dict fitness_dict(const heli::Fitness& f) { return to_dict(f, fitness_fields); }
 
+// After the filter's Riccati solution (care_fields).
+const auto lqg_fields = dict_fields(
+    DictField{"L", &heli::LqgController::L},
+    DictField{"controller", [](const heli::LqgController& c) { return state_space_dict(c.controller); }},
+    DictField{"k_lqg", [](const heli::LqgController& c) { return state_space_dict(c.k_lqg); }});
+
 }  // namespace
 
 void bind_control(py::module_& parent) {
@@ -293,11 +299,7 @@ void bind_helicopter(py::module_& parent) {
       "lqg",
       [](const PyDesign& d, double rho) {
         const auto c = heli::lqg_controller(d.model, d.design, rho);
-        py::dict out = care_dict(c.filter);
-        out["L"] = c.L;
-        out["controller"] = state_space_dict(c.controller);
-        out["k_lqg"] = state_space_dict(c.k_lqg);
-        return out;
+        return to_dict(c, lqg_fields, care_dict(c.filter));
       },
       py::arg("design"), py::arg("rho"),
       "Kalman filter (Q_f = rho I, R_f = I) and the LQG controller; raises "
