@@ -1,5 +1,8 @@
 % Controller exported by optbench (optbench-controller/1)
 % inner attitude LQI u_in = -K_x x_in - K_i x_i (x_i' = [phi theta psi] - r); outer position LQI u_out = -F [p v x_p] (x_p' = p - P_ref); [col phi_r theta_r] = G_a^-1 u_out at psi = 0; closed loop x' = A_cl x + B_cl P_ref, y = C_cl x (continuous), x[k+1] = Phi x[k] + Gamma P_ref (ZOH, dt = 0.01 s)
+% Integrator sign: x_i' = y - r (optbench); MATLAB's lqi integrates r - y, so its integrator gains have the opposite sign: K_i_matlab = -K_i, K_matlab = [K_x -K_i] (and F_matlab for an outer loop's integrators); u = -K [x; x_i] in both
+% Fields: ctrl.<matrix> (names in ctrl.names.<matrix>), ctrl.weights, ctrl.step_info(k),
+% ctrl.margins(k), ctrl.conventions; [] where the JSON export has null.
 ctrl = struct();
 % A_cl: rows u v w theta phi q p a_s b_s r psi p_N p_E p_D int_phi int_theta int_psi int_N int_E int_D; columns u v w theta phi q p a_s b_s r psi p_N p_E p_D int_phi int_theta int_psi int_N int_E int_D
 ctrl.A_cl = [-0.050459999999999998 0 0 -9.8066499999999994 0 0 0 -9.8066499999999994 0 0 0 0 0 0 0 0 0 0 0 0;
@@ -47,6 +50,43 @@ ctrl.B_cl = [0 0 0;
   0 0 -1];
 ctrl.names.B_cl.rows = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'p_N', 'p_E', 'p_D', 'int_phi', 'int_theta', 'int_psi', 'int_N', 'int_E', 'int_D'};
 ctrl.names.B_cl.columns = {'P_ref_N', 'P_ref_E', 'P_ref_D'};
+% B_plant: rows u v w theta phi q p a_s b_s r psi; columns col lat lon ped
+ctrl.B_plant = [0 0 0 0;
+  0 0 0 0;
+  -13.972 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0.67523200000000005 -2.1680000000000001 0;
+  0 3.0187900000000001 0.29799199999999998 0;
+  -3.3290000000000002 0 0 33.07;
+  0 0 0 0];
+ctrl.names.B_plant.rows = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi'};
+ctrl.names.B_plant.columns = {'col', 'lat', 'lon', 'ped'};
+% B_u: rows u v w theta phi q p a_s b_s r psi p_N p_E p_D int_phi int_theta int_psi int_N int_E int_D; columns col lat lon ped
+ctrl.B_u = [0 0 0 0;
+  0 0 0 0;
+  -13.972 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0.67523200000000005 -2.1680000000000001 0;
+  0 3.0187900000000001 0.29799199999999998 0;
+  -3.3290000000000002 0 0 33.07;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0;
+  0 0 0 0];
+ctrl.names.B_u.rows = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'p_N', 'p_E', 'p_D', 'int_phi', 'int_theta', 'int_psi', 'int_N', 'int_E', 'int_D'};
+ctrl.names.B_u.columns = {'col', 'lat', 'lon', 'ped'};
 % C_cl: rows p_N p_E p_D col lat lon ped; columns u v w theta phi q p a_s b_s r psi p_N p_E p_D int_phi int_theta int_psi int_N int_E int_D
 ctrl.C_cl = [0 0 0 0 0 0 0 0 0 0 0 1 0 0 0 0 0 0 0 0;
   0 0 0 0 0 0 0 0 0 0 0 0 1 0 0 0 0 0 0 0;
@@ -67,12 +107,19 @@ ctrl.D_cl = [0 0 0;
   0 0 0];
 ctrl.names.D_cl.rows = {'p_N', 'p_E', 'p_D', 'col', 'lat', 'lon', 'ped'};
 ctrl.names.D_cl.columns = {'P_ref_N', 'P_ref_E', 'P_ref_D'};
+% F: integrators x_i' = y - r; F_matlab is the same gain in MATLAB's lqi sign (x_i' = r - y)
 % F: rows a_N a_E a_D; columns p_N p_E p_D v_N v_E v_D int_N int_E int_D
 ctrl.F = [9.2831776672255586 0 0 4.3088693800637676 0 0 10.000000000000002 0 0;
   0 13.646773882833392 0 0 5.2243227087984128 0 0 17.823787674480894 0;
   0 0 57.107962061339066 0 0 10.687185042034134 0 0 152.58083948074892];
 ctrl.names.F.rows = {'a_N', 'a_E', 'a_D'};
 ctrl.names.F.columns = {'p_N', 'p_E', 'p_D', 'v_N', 'v_E', 'v_D', 'int_N', 'int_E', 'int_D'};
+% F_matlab: rows a_N a_E a_D; columns p_N p_E p_D v_N v_E v_D int_N int_E int_D
+ctrl.F_matlab = [9.2831776672255586 0 0 4.3088693800637676 0 0 -10.000000000000002 -0 -0;
+  0 13.646773882833392 0 0 5.2243227087984128 0 -0 -17.823787674480894 -0;
+  0 0 57.107962061339066 0 0 10.687185042034134 -0 -0 -152.58083948074892];
+ctrl.names.F_matlab.rows = {'a_N', 'a_E', 'a_D'};
+ctrl.names.F_matlab.columns = {'p_N', 'p_E', 'p_D', 'v_N', 'v_E', 'v_D', 'int_N', 'int_E', 'int_D'};
 % G_a: rows a_x a_y a_z; columns col phi_r theta_r
 ctrl.G_a = [6.706094731536185e-25 -3.1271392833144286e-18 -9.8066499999999976;
   -6.6449313033708867e-22 9.8066499999999976 -3.2859216046134151e-19;
@@ -102,18 +149,32 @@ ctrl.Gamma = [6.1357283509478588e-06 -2.726131886630366e-06 -9.2207596363081965e
   -1.2333123146199451e-13 -2.0813994594490305e-10 -0.0099999378385667356];
 ctrl.names.Gamma.rows = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'p_N', 'p_E', 'p_D', 'int_phi', 'int_theta', 'int_psi', 'int_N', 'int_E', 'int_D'};
 ctrl.names.Gamma.columns = {'P_ref_N', 'P_ref_E', 'P_ref_D'};
+% K: integrators x_i' = y - r; K_matlab is the same gain in MATLAB's lqi sign (x_i' = r - y)
 % K: rows lat lon ped; columns theta phi q p a_s b_s r psi int_phi int_theta int_psi
 ctrl.K = [2.8617697620887221 79.714112858083496 0.15453092845267502 3.9164210543679179 2.5670415103788593 14.498766833708594 -1.3127544855678104e-05 -0.00014023765176621942 749.35220495332908 28.500636487851953 -0.0005584278967342833;
   -106.50101821637556 4.2206785782111602 -7.1185897852932998 0.2674556065111669 -14.803947066521561 2.8989327901015338 -5.6527085797727693e-07 -5.6944852568571357e-06 28.500629046709015 -749.3524130272267 -2.0604766101924708e-05;
   5.6535000401078069e-05 0.35225357460986023 1.1233889059985987e-06 -5.4122654373797073e-05 -1.0811652316059672e-05 -0.0001413902705258058 0.1004016630836873 0.58123943719010429 0.55880754331831306 0.00063384863485218743 0.74989400112554394];
 ctrl.names.K.rows = {'lat', 'lon', 'ped'};
 ctrl.names.K.columns = {'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'int_phi', 'int_theta', 'int_psi'};
+% K_i: integrators x_i' = y - r; K_i_matlab is the same gain in MATLAB's lqi sign (x_i' = r - y)
 % K_i: rows lat lon ped; columns int_phi int_theta int_psi
 ctrl.K_i = [749.35220495332908 28.500636487851953 -0.0005584278967342833;
   28.500629046709015 -749.3524130272267 -2.0604766101924708e-05;
   0.55880754331831306 0.00063384863485218743 0.74989400112554394];
 ctrl.names.K_i.rows = {'lat', 'lon', 'ped'};
 ctrl.names.K_i.columns = {'int_phi', 'int_theta', 'int_psi'};
+% K_i_matlab: rows lat lon ped; columns int_phi int_theta int_psi
+ctrl.K_i_matlab = [-749.35220495332908 -28.500636487851953 0.0005584278967342833;
+  -28.500629046709015 749.3524130272267 2.0604766101924708e-05;
+  -0.55880754331831306 -0.00063384863485218743 -0.74989400112554394];
+ctrl.names.K_i_matlab.rows = {'lat', 'lon', 'ped'};
+ctrl.names.K_i_matlab.columns = {'int_phi', 'int_theta', 'int_psi'};
+% K_matlab: rows lat lon ped; columns theta phi q p a_s b_s r psi int_phi int_theta int_psi
+ctrl.K_matlab = [2.8617697620887221 79.714112858083496 0.15453092845267502 3.9164210543679179 2.5670415103788593 14.498766833708594 -1.3127544855678104e-05 -0.00014023765176621942 -749.35220495332908 -28.500636487851953 0.0005584278967342833;
+  -106.50101821637556 4.2206785782111602 -7.1185897852932998 0.2674556065111669 -14.803947066521561 2.8989327901015338 -5.6527085797727693e-07 -5.6944852568571357e-06 -28.500629046709015 749.3524130272267 2.0604766101924708e-05;
+  5.6535000401078069e-05 0.35225357460986023 1.1233889059985987e-06 -5.4122654373797073e-05 -1.0811652316059672e-05 -0.0001413902705258058 0.1004016630836873 0.58123943719010429 -0.55880754331831306 -0.00063384863485218743 -0.74989400112554394];
+ctrl.names.K_matlab.rows = {'lat', 'lon', 'ped'};
+ctrl.names.K_matlab.columns = {'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'int_phi', 'int_theta', 'int_psi'};
 % K_x: rows lat lon ped; columns theta phi q p a_s b_s r psi
 ctrl.K_x = [2.8617697620887221 79.714112858083496 0.15453092845267502 3.9164210543679179 2.5670415103788593 14.498766833708594 -1.3127544855678104e-05 -0.00014023765176621942;
   -106.50101821637556 4.2206785782111602 -7.1185897852932998 0.2674556065111669 -14.803947066521561 2.8989327901015338 -5.6527085797727693e-07 -5.6944852568571357e-06;
@@ -143,10 +204,127 @@ ctrl.Phi = [0.99845612885893653 0.00030309047915788589 2.4782062929548561e-11 -0
   -1.800776671199006e-10 3.6373672855918363e-08 4.8145334730092793e-05 -4.652071568693727e-08 3.5616855713327527e-06 -3.6140872114552821e-09 1.9292192974115414e-07 -4.8051106550993692e-07 -5.4617610862811637e-06 4.5087689868308479e-08 -2.1991046123538732e-09 8.4142828316096428e-12 9.4046962617509163e-08 0.0099906839071534793 3.2834348284158849e-05 3.8754336952679997e-08 -2.8463528541263589e-09 8.9311568703662003e-12 1.225610730624901e-07 0.99997527538065489];
 ctrl.names.Phi.rows = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'p_N', 'p_E', 'p_D', 'int_phi', 'int_theta', 'int_psi', 'int_N', 'int_E', 'int_D'};
 ctrl.names.Phi.columns = {'u', 'v', 'w', 'theta', 'phi', 'q', 'p', 'a_s', 'b_s', 'r', 'psi', 'p_N', 'p_E', 'p_D', 'int_phi', 'int_theta', 'int_psi', 'int_N', 'int_E', 'int_D'};
-ctrl.weights.z = [4 4 -2 -1.75 0 0.502 2.367 -2];
-ctrl.weights.n = [10000 10000 0.01 0.017782794100389229 1 3.1768740706497707 232.80912576650078 0.01];
-ctrl.f = 1.815407630101137;
+ctrl.conventions.integrator = 'x_i'' = y - r (optbench); MATLAB''s lqi integrates r - y, so its integrator gains have the opposite sign: K_i_matlab = -K_i, K_matlab = [K_x -K_i] (and F_matlab for an outer loop''s integrators); u = -K [x; x_i] in both';
+ctrl.conventions.margins = 'loop-at-a-time at the plant inputs: S = I + C_u (sI - A_cl)^-1 B_u, C_u the plant-input rows of C_cl; channel i broken with the others closed is l_i = 1/S_ii - 1 (negative feedback); B_u is the plant''s input matrix B_plant in the closed loop''s states';
+ctrl.conventions.null = 'non-finite: a gain margin with no phase crossover or a phase margin with no gain crossover (infinite), a step metric that does not exist';
 ctrl.dt = 0.01;
+ctrl.format = 'optbench-controller/1';
+ctrl.margins(1).disk_frequency_rad_s = 5.8198521552481735;
+ctrl.margins(1).disk_gain_margin_db = 9.002721015499386;
+ctrl.margins(1).disk_gain_margin_lower = 0.35470225478856759;
+ctrl.margins(1).disk_gain_margin_upper = 2.8192659801277107;
+ctrl.margins(1).disk_margin_alpha = 0.95267833641001187;
+ctrl.margins(1).disk_phase_margin_deg = 50.940578661697309;
+ctrl.margins(1).gain_crossover_rad_s = 10.789339624776007;
+ctrl.margins(1).gain_margin_lower = 0.1887343335784715;
+ctrl.margins(1).gain_margin_lower_db = -14.482981760629691;
+ctrl.margins(1).gain_margin_upper = [];
+ctrl.margins(1).gain_margin_upper_db = [];
+ctrl.margins(1).input = 'col';
+ctrl.margins(1).phase_crossover_lower_rad_s = 3.3019055146658562;
+ctrl.margins(1).phase_crossover_rad_s = 3.3019055146658562;
+ctrl.margins(1).phase_crossover_upper_rad_s = 0;
+ctrl.margins(1).phase_margin_deg = 63.552714238335568;
+ctrl.margins(2).disk_frequency_rad_s = 30.692058452618181;
+ctrl.margins(2).disk_gain_margin_db = 6.4089814643005871;
+ctrl.margins(2).disk_gain_margin_lower = 0.47813543057926;
+ctrl.margins(2).disk_gain_margin_upper = 2.0914576415901709;
+ctrl.margins(2).disk_margin_alpha = 0.70611198219669069;
+ctrl.margins(2).disk_phase_margin_deg = 38.89176865474537;
+ctrl.margins(2).gain_crossover_rad_s = 43.331692520794931;
+ctrl.margins(2).gain_margin_lower = 0.18672248269612113;
+ctrl.margins(2).gain_margin_lower_db = -14.576067736036492;
+ctrl.margins(2).gain_margin_upper = [];
+ctrl.margins(2).gain_margin_upper_db = [];
+ctrl.margins(2).input = 'lat';
+ctrl.margins(2).phase_crossover_lower_rad_s = 16.835202409012879;
+ctrl.margins(2).phase_crossover_rad_s = 16.835202409012879;
+ctrl.margins(2).phase_crossover_upper_rad_s = 0;
+ctrl.margins(2).phase_margin_deg = 51.792884175348775;
+ctrl.margins(3).disk_frequency_rad_s = 23.260002822160597;
+ctrl.margins(3).disk_gain_margin_db = 6.4050798019438577;
+ctrl.margins(3).disk_gain_margin_lower = 0.47835025509852708;
+ctrl.margins(3).disk_gain_margin_upper = 2.0905183792449891;
+ctrl.margins(3).disk_margin_alpha = 0.70571874709989713;
+ctrl.margins(3).disk_phase_margin_deg = 38.871733860522696;
+ctrl.margins(3).gain_crossover_rad_s = 31.665577334774142;
+ctrl.margins(3).gain_margin_lower = 0.19515117362107454;
+ctrl.margins(3).gain_margin_lower_db = -14.19257665136217;
+ctrl.margins(3).gain_margin_upper = [];
+ctrl.margins(3).gain_margin_upper_db = [];
+ctrl.margins(3).input = 'lon';
+ctrl.margins(3).phase_crossover_lower_rad_s = 12.224610144982325;
+ctrl.margins(3).phase_crossover_rad_s = 12.224610144982325;
+ctrl.margins(3).phase_crossover_upper_rad_s = 0;
+ctrl.margins(3).phase_margin_deg = 49.093629571349396;
+ctrl.margins(4).disk_frequency_rad_s = 2.3590985618335933;
+ctrl.margins(4).disk_gain_margin_db = 10.882246255792431;
+ctrl.margins(4).disk_gain_margin_lower = 0.28568516381324177;
+ctrl.margins(4).disk_gain_margin_upper = 3.5003567796531443;
+ctrl.margins(4).disk_margin_alpha = 1.1111815805172025;
+ctrl.margins(4).disk_phase_margin_deg = 58.112293487511515;
+ctrl.margins(4).gain_crossover_rad_s = 3.5884534927656628;
+ctrl.margins(4).gain_margin_lower = 0;
+ctrl.margins(4).gain_margin_lower_db = [];
+ctrl.margins(4).gain_margin_upper = [];
+ctrl.margins(4).gain_margin_upper_db = [];
+ctrl.margins(4).input = 'ped';
+ctrl.margins(4).phase_crossover_lower_rad_s = 0;
+ctrl.margins(4).phase_crossover_rad_s = 0;
+ctrl.margins(4).phase_crossover_upper_rad_s = 0;
+ctrl.margins(4).phase_margin_deg = 64.210826557748589;
+ctrl.model = 'Yamaha R-50 hover (Mettler, Tischler & Kanade 2002), reduced to eq. (1)';
+ctrl.problem = 'helicopter';
+ctrl.step_info(1).Overshoot = 6.7325031642255784;
+ctrl.step_info(1).Peak = 1.0673250316422558;
+ctrl.step_info(1).PeakTime = 1.97;
+ctrl.step_info(1).RiseTime = 0.89000000000000001;
+ctrl.step_info(1).SettlingMax = 1.0673250316422558;
+ctrl.step_info(1).SettlingMin = 0.90094550983188249;
+ctrl.step_info(1).SettlingTime = 2.5800000000000001;
+ctrl.step_info(1).SteadyStateValue = 1;
+ctrl.step_info(1).Undershoot = 0;
+ctrl.step_info(1).experiment = 'P_ref_N';
+ctrl.step_info(1).output = 'p_N';
+ctrl.step_info(2).Overshoot = 6.5682666557166369;
+ctrl.step_info(2).Peak = 1.0656826665571664;
+ctrl.step_info(2).PeakTime = 1.72;
+ctrl.step_info(2).RiseTime = 0.76000000000000001;
+ctrl.step_info(2).SettlingMax = 1.0656826665571664;
+ctrl.step_info(2).SettlingMin = 0.90614074871280281;
+ctrl.step_info(2).SettlingTime = 2.3599999999999999;
+ctrl.step_info(2).SteadyStateValue = 1;
+ctrl.step_info(2).Undershoot = 0;
+ctrl.step_info(2).experiment = 'P_ref_E';
+ctrl.step_info(2).output = 'p_E';
+ctrl.step_info(3).Overshoot = 8.7624870329943363;
+ctrl.step_info(3).Peak = 1.0876248703299434;
+ctrl.step_info(3).PeakTime = 0.95000000000000007;
+ctrl.step_info(3).RiseTime = 0.44;
+ctrl.step_info(3).SettlingMax = 1.0876248703299434;
+ctrl.step_info(3).SettlingMin = 0.90232903891906024;
+ctrl.step_info(3).SettlingTime = 1.3200000000000001;
+ctrl.step_info(3).SteadyStateValue = 1;
+ctrl.step_info(3).Undershoot = 0;
+ctrl.step_info(3).experiment = 'P_ref_D';
+ctrl.step_info(3).output = 'p_D';
+ctrl.structure = 'inner attitude LQI u_in = -K_x x_in - K_i x_i (x_i'' = [phi theta psi] - r); outer position LQI u_out = -F [p v x_p] (x_p'' = p - P_ref); [col phi_r theta_r] = G_a^-1 u_out at psi = 0; closed loop x'' = A_cl x + B_cl P_ref, y = C_cl x (continuous), x[k+1] = Phi x[k] + Gamma P_ref (ZOH, dt = 0.01 s)';
+ctrl.weights.effort = 0.50216110287285121;
+ctrl.weights.f = 1.815407630101137;
+ctrl.weights.itae = 1.3132465272282858;
+ctrl.weights.l1 = 1;
+ctrl.weights.l2 = 1;
+ctrl.weights.n = [10000 10000 0.01 0.017782794100389229 1 3.1768740706497707 232.80912576650078 0.01];
+ctrl.weights.z = [4 4 -2 -1.75 0 0.502 2.367 -2];
+ctrl.f = 1.815407630101137;
+if exist('OCTAVE_VERSION', 'builtin')
+  % Octave: ss() is in the control package (pkg install -forge control)
+  try
+    pkg load control
+  catch
+    warning('optbench:controller', 'Octave control package not loaded: no ctrl.sys');
+  end
+end
 if exist('ss', 'file') || exist('ss', 'builtin')
   ctrl.sys = ss(ctrl.A_cl, ctrl.B_cl, ctrl.C_cl, ctrl.D_cl);  % needs the control package/toolbox
 end
