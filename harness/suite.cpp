@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/json_reader.hpp"
 #include "optbench/core/rng.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/plugin.hpp"
@@ -28,78 +29,19 @@ using nlohmann::json;
 // suite entry may be megabytes of text).
 std::string shown(const json& v) { return shorten_for_message(v.dump()); }
 
-std::string type_name(const json& v) {
-  if (v.is_number_integer() || v.is_number_unsigned()) return "integer";
-  if (v.is_number_float()) return "number";
-  return v.type_name();
-}
-
-void check_keys(const json& object, const std::string& path,
-                std::initializer_list<const char*> allowed) {
-  for (const auto& [key, value] : object.items()) {
-    (void)value;
-    bool known = key == "$schema" || key == "_comment";  // editor metadata, ignored
-    for (const char* a : allowed) known = known || key == a;
-    if (!known) {
-      std::string names;
-      for (const char* a : allowed) names += (names.empty() ? "" : ", ") + std::string(a);
-      throw ConfigError(path + ": unknown key '" + shorten_for_message(key) + "' (allowed: " + names +
-                        ")");
-    }
-  }
-}
-
-const json& require(const json& object, const std::string& path, const char* key) {
-  if (!object.contains(key)) throw ConfigError(path + "." + key + " is required but missing");
-  return object.at(key);
-}
-
-const json& require_object(const json& v, const std::string& path) {
-  if (!v.is_object())
-    throw ConfigError(path + " must be an object, got " + type_name(v) + " " + shown(v));
-  return v;
-}
-
-// Calls entry(object, path) for each entry of document[key], which must be a
-// non-empty array of objects; `path` is "<root>.<key>[i]".
+// Calls entry(object) for each entry of document[key], which must be a
+// non-empty array of objects; their paths are "<root>.<key>[i]".
 template <class Entry>
-void for_each_entry(const json& document, const std::string& root, const char* key, Entry&& entry) {
-  const std::string list_path = root + "." + key;
-  const json& list = require(document, root, key);
-  if (!list.is_array() || list.empty())
-    throw ConfigError(list_path + " must be a non-empty array, got " + shown(list));
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = list_path + "[" + std::to_string(i) + "]";
-    entry(require_object(list[i], path), path);
-  }
-}
-
-std::string require_string(const json& v, const std::string& path) {
-  if (!v.is_string())
-    throw ConfigError(path + " must be a string, got " + type_name(v) + " " + shown(v));
-  return v.get<std::string>();
-}
-
-// Integers must be written as JSON integers (30, not 30.0 or "30").
-std::int64_t require_integer(const json& v, const std::string& path, std::int64_t lo,
-                             std::int64_t hi) {
-  if (!v.is_number_integer() && !v.is_number_unsigned())
-    throw ConfigError(path + " must be an integer, got " + type_name(v) + " " + shown(v));
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() >
-                                    static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-    throw ConfigError(path + " = " + shown(v) + " is out of range [" + std::to_string(lo) + ", " +
-                      std::to_string(hi) + "]");
-  const auto value = v.get<std::int64_t>();
-  if (value < lo || value > hi)
-    throw ConfigError(path + " = " + shown(v) + " is out of range [" + std::to_string(lo) + ", " +
-                      std::to_string(hi) + "]");
-  return value;
+void for_each_entry(const JsonReader& document, const char* key, Entry&& entry) {
+  const JsonReader list = document.at(key);
+  const std::size_t n = list.array(true);
+  for (std::size_t i = 0; i < n; ++i) entry(list[i].object());
 }
 
 // Labels name folders and CSV rows, so they are restricted to a portable,
 // quote-free alphabet.
-std::string require_label(const json& v, const std::string& path) {
-  std::string label = require_string(v, path);
+std::string require_label(const JsonReader& v) {
+  std::string label = v.string();
   const bool ok = !label.empty() && label.size() <= 64 &&
                   std::isalnum(static_cast<unsigned char>(label.front())) &&
                   std::all_of(label.begin(), label.end(), [](char c) {
@@ -107,31 +49,23 @@ std::string require_label(const json& v, const std::string& path) {
                            c == '.' || c == '+';
                   });
   if (!ok)
-    throw ConfigError(path + " = '" + shorten_for_message(label) +
-                      "' is not a valid label (1-64 characters from A-Z a-z 0-9 - _ . +, "
-                      "starting with a letter or digit)");
+    v.fail(" = '" + shorten_for_message(label) +
+           "' is not a valid label (1-64 characters from A-Z a-z 0-9 - _ . +, "
+           "starting with a letter or digit)");
   return label;
 }
 
-std::vector<double> parse_targets(const json& v, const std::string& path) {
-  if (!v.is_array()) throw ConfigError(path + " must be an array of numbers, got " + shown(v));
+std::vector<double> parse_targets(const JsonReader& v) {
+  if (!v.value().is_array()) v.fail(" must be an array of numbers, got " + v.shown());
   std::vector<double> targets;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const std::string item = path + "[" + std::to_string(i) + "]";
-    if (!v[i].is_number()) throw ConfigError(item + " must be a number, got " + shown(v[i]));
-    const double t = v[i].get<double>();
-    if (!std::isfinite(t)) throw ConfigError(item + " must be finite, got " + shown(v[i]));
-    targets.push_back(t);
-  }
+  for (std::size_t i = 0; i < v.value().size(); ++i) targets.push_back(v[i].finite_number());
   // Easiest (largest) target first, as in COCO's target lists.
   std::sort(targets.begin(), targets.end(), std::greater<>());
   if (std::adjacent_find(targets.begin(), targets.end()) != targets.end())
-    throw ConfigError(path + " contains a repeated value");
+    v.fail(" contains a repeated value");
   return targets;
 }
 
-// Constructs the object once so its factory validates everything the
-// declared specs cannot (e.g. an odd ABC colony, an unreadable model file).
 template <class T>
 std::unique_ptr<T> validate_entry(const Registry<T>& registry, const std::string& name,
                                   const json& given, const std::string& name_path,
@@ -157,21 +91,19 @@ std::string label_text(const json& v) { return v.is_string() ? v.get<std::string
 // Expands a problem entry's "grid" (an object of non-empty arrays of scalar
 // option values) into the cartesian product of its values, in the order of
 // the grid's keys (alphabetical) with the last key varying fastest.
-std::vector<json> expand_grid(const json& grid, const json& options, const std::string& path) {
-  require_object(grid, path);
-  if (grid.empty()) throw ConfigError(path + " must name at least one option");
+std::vector<json> expand_grid(const JsonReader& grid, const json& options) {
+  grid.object();
+  if (grid.value().empty()) grid.fail(" must name at least one option");
   std::vector<std::pair<std::string, const json*>> axes;
-  for (const auto& [key, values] : grid.items()) {
-    const std::string item = path + "." + key;
-    if (!values.is_array() || values.empty())
-      throw ConfigError(item + " must be a non-empty array of option values, got " + shown(values));
-    for (std::size_t i = 0; i < values.size(); ++i)
-      if (!values[i].is_primitive() || values[i].is_null())
-        throw ConfigError(item + "[" + std::to_string(i) + "] must be a number, string or "
-                          "boolean, got " + shown(values[i]));
+  for (const auto& [key, values] : grid.members()) {
+    if (!values.value().is_array() || values.value().empty())
+      values.fail(" must be a non-empty array of option values, got " + values.shown());
+    for (std::size_t i = 0; i < values.value().size(); ++i)
+      if (!values.value()[i].is_primitive() || values.value()[i].is_null())
+        values[i].fail(" must be a number, string or boolean, got " + values[i].shown());
     if (options.contains(key))
-      throw ConfigError(item + ": option '" + key + "' is given both in options and in grid");
-    axes.emplace_back(key, &values);
+      values.fail(": option '" + key + "' is given both in options and in grid");
+    axes.emplace_back(key, &values.value());
   }
   std::vector<json> out;
   std::vector<std::size_t> at(axes.size(), 0);
@@ -182,7 +114,7 @@ std::vector<json> expand_grid(const json& grid, const json& options, const std::
     std::size_t a = axes.size();
     while (a > 0 && ++at[a - 1] == axes[a - 1].second->size()) at[--a] = 0;
     if (a == 0) break;
-    if (out.size() > 100000) throw ConfigError(path + " expands into more than 100000 problems");
+    if (out.size() > 100000) grid.fail(" expands into more than 100000 problems");
   }
   return out;
 }
@@ -202,38 +134,37 @@ std::string grid_label(std::string label, const json& point) {
   return label;
 }
 
-std::vector<double> parse_precisions(const json& v, const std::string& path) {
-  std::vector<double> precisions = parse_targets(v, path);
+std::vector<double> parse_precisions(const JsonReader& v) {
+  std::vector<double> precisions = parse_targets(v);
   for (std::size_t i = 0; i < precisions.size(); ++i)
     if (!(precisions[i] > 0.0))
-      throw ConfigError(path + " must hold positive precisions (f - f_opt), got " +
-                        json(precisions[i]).dump());
+      v.fail(" must hold positive precisions (f - f_opt), got " + json(precisions[i]).dump());
   return precisions;
 }
 
 // "plugins": paths relative to the suite file's folder (strings), or the
 // canonical {"file", "path"} objects of a stored suite.json (loaded from
 // "path", where the suite that wrote it found them).
-std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesystem::path& base_dir,
-                                            SuiteUse use) {
-  const std::string path = "suite.plugins";
-  if (!list.is_array())
-    throw ConfigError(path + " must be an array of shared-library paths, got " + type_name(list));
+std::vector<SuitePlugin> load_suite_plugins(const JsonReader& list,
+                                            const std::filesystem::path& base_dir, SuiteUse use) {
+  if (!list.value().is_array())
+    list.fail(" must be an array of shared-library paths, got " + list.type_name());
   std::vector<SuitePlugin> plugins;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string item = path + "[" + std::to_string(i) + "]";
+  for (std::size_t i = 0; i < list.value().size(); ++i) {
+    const JsonReader entry = list[i];
+    const std::string item = entry.path();
     SuitePlugin plugin;
     std::filesystem::path file;
-    if (list[i].is_object()) {
-      check_keys(list[i], item, {"file", "path"});
-      plugin.file = require_string(require(list[i], item, "file"), item + ".file");
-      file = require_string(require(list[i], item, "path"), item + ".path");
+    if (entry.value().is_object()) {
+      entry.only_keys({"file", "path"}, true);
+      plugin.file = entry.at("file").string();
+      file = entry.at("path").string();
     } else {
-      plugin.file = require_string(list[i], item);
+      plugin.file = entry.string();
       file = plugin.file;
       if (file.is_relative() && !base_dir.empty()) file = base_dir / file;
     }
-    if (plugin.file.empty()) throw ConfigError(item + " must not be empty");
+    if (plugin.file.empty()) entry.fail(" must not be empty");
     if (use == SuiteUse::results) {
       try {
         plugin.path = load_plugin(file, item).path;
@@ -251,113 +182,98 @@ std::vector<SuitePlugin> load_suite_plugins(const json& list, const std::filesys
 
 }  // namespace
 
-Suite parse_suite(const json& document, const std::filesystem::path& base_dir, SuiteUse use) {
-  const std::string root = "suite";
-  require_object(document, root);
-  check_keys(document, root,
-             {"name", "description", "master_seed", "runs", "budget", "max_evaluation_seconds",
-              "targets", "target_precisions", "problems", "optimizers", "plugins"});
+Suite parse_suite(const json& document_json, const std::filesystem::path& base_dir, SuiteUse use) {
+  const JsonReader document(document_json, "", "suite");
+  document.only_keys({"name", "description", "master_seed", "runs", "budget",
+                      "max_evaluation_seconds", "targets", "target_precisions", "problems",
+                      "optimizers", "plugins"},
+                     true);
   Suite suite;
   // Plugins first: their problems and optimisers are validated below.
-  if (document.contains("plugins"))
-    suite.plugins = load_suite_plugins(document.at("plugins"), base_dir, use);
-  suite.name = require_label(require(document, root, "name"), root + ".name");
-  if (document.contains("description"))
-    suite.description = require_string(document.at("description"), root + ".description");
+  if (const auto plugins = document.find("plugins"))
+    suite.plugins = load_suite_plugins(*plugins, base_dir, use);
+  suite.name = require_label(document.at("name"));
+  if (const auto description = document.find("description"))
+    suite.description = description->string();
   {
-    const json& seed = require(document, root, "master_seed");
-    if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0))
-      throw ConfigError(root + ".master_seed must be a non-negative integer, got " +
-                        type_name(seed) + " " + shown(seed));
-    suite.master_seed = seed.get<std::uint64_t>();
+    const JsonReader seed = document.at("master_seed");
+    const json& s = seed.value();
+    if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<std::int64_t>() >= 0))
+      seed.fail(" must be a non-negative integer, got " + seed.type_name() + " " + seed.shown());
+    suite.master_seed = s.get<std::uint64_t>();
   }
-  suite.runs = static_cast<int>(
-      require_integer(require(document, root, "runs"), root + ".runs", 1, 100000));
+  suite.runs = static_cast<int>(document.at("runs").integer(1, 100000));
 
-  const std::string budget_path = root + ".budget";
-  const json& budget = require_object(require(document, root, "budget"), budget_path);
-  check_keys(budget, budget_path, {"evaluations", "evaluations_per_dimension", "iterations"});
+  const JsonReader budget = document.at("budget").object();
+  budget.only_keys({"evaluations", "evaluations_per_dimension", "iterations"}, true);
   // "evaluations": null is how the canonical form of a per-dimension budget reads.
-  const bool fixed = budget.contains("evaluations") && !budget.at("evaluations").is_null();
-  const bool per_dimension = budget.contains("evaluations_per_dimension");
+  const auto fixed = budget.find("evaluations", true);
+  const auto per_dimension = budget.find("evaluations_per_dimension");
   if (!fixed && !per_dimension)
-    throw ConfigError(budget_path + ".evaluations is required (or " + budget_path +
-                      ".evaluations_per_dimension)");
+    budget.fail(".evaluations is required (or " + budget.path() + ".evaluations_per_dimension)");
   if (fixed && per_dimension)
-    throw ConfigError(budget_path +
-                      ": give either 'evaluations' (per run) or 'evaluations_per_dimension' "
-                      "(per run and variable), not both");
+    budget.fail(": give either 'evaluations' (per run) or 'evaluations_per_dimension' "
+                "(per run and variable), not both");
   if (fixed) {
-    suite.termination.max_evaluations = require_integer(
-        budget.at("evaluations"), budget_path + ".evaluations", 1, std::int64_t{1} << 40);
+    suite.termination.max_evaluations = fixed->integer(1, std::int64_t{1} << 40);
   } else {
-    suite.evaluations_per_dimension =
-        require_integer(budget.at("evaluations_per_dimension"),
-                        budget_path + ".evaluations_per_dimension", 1, std::int64_t{1} << 30);
+    suite.evaluations_per_dimension = per_dimension->integer(1, std::int64_t{1} << 30);
     suite.termination.max_evaluations = 0;
   }
-  if (budget.contains("iterations") && !budget.at("iterations").is_null())
-    suite.termination.max_iterations = require_integer(
-        budget.at("iterations"), budget_path + ".iterations", 1, std::int64_t{1} << 40);
+  if (const auto iterations = budget.find("iterations", true))
+    suite.termination.max_iterations = iterations->integer(1, std::int64_t{1} << 40);
 
-  if (document.contains("max_evaluation_seconds")) {
-    const std::string path = root + ".max_evaluation_seconds";
-    const json& limit = document.at("max_evaluation_seconds");
-    if (!limit.is_number())
-      throw ConfigError(path + " must be a number of seconds, got " + type_name(limit) + " " +
-                        shown(limit));
-    const double seconds = limit.get<double>();
+  if (const auto limit = document.find("max_evaluation_seconds")) {
+    if (!limit->value().is_number())
+      limit->fail(" must be a number of seconds, got " + limit->type_name() + " " +
+                  limit->shown());
+    const double seconds = limit->value().get<double>();
     // JSON has no NaN or infinity literal, but an overflowing literal is
     // rejected by the parser and a huge one is still finite: check anyway.
     if (!std::isfinite(seconds) || !(seconds > 0.0))
-      throw ConfigError(path + " = " + shown(limit) + " must be finite and > 0 (seconds)");
+      limit->fail(" = " + limit->shown() + " must be finite and > 0 (seconds)");
     suite.max_evaluation_seconds = seconds;
   }
 
-  if (document.contains("targets") && document.contains("target_precisions"))
-    throw ConfigError(root + ": give either 'targets' or 'target_precisions', not both");
+  if (document.has("targets") && document.has("target_precisions"))
+    document.fail(": give either 'targets' or 'target_precisions', not both");
   std::vector<double> default_targets, default_precisions;
-  if (document.contains("targets"))
-    default_targets = parse_targets(document.at("targets"), root + ".targets");
-  if (document.contains("target_precisions"))
-    default_precisions =
-        parse_precisions(document.at("target_precisions"), root + ".target_precisions");
+  if (const auto targets = document.find("targets")) default_targets = parse_targets(*targets);
+  if (const auto precisions = document.find("target_precisions"))
+    default_precisions = parse_precisions(*precisions);
 
   std::set<std::string> problem_labels;
-  for_each_entry(document, root, "problems", [&](const json& p, const std::string& path) {
-    check_keys(p, path,
-               {"label", "name", "options", "grid", "targets", "target_precisions", "evaluations"});
+  for_each_entry(document, "problems", [&](const JsonReader& p) {
+    const std::string& path = p.path();
+    p.only_keys({"label", "name", "options", "grid", "targets", "target_precisions", "evaluations"},
+                true);
     std::int64_t evaluations = 0;  // this entry's own budget, if given
-    if (p.contains("evaluations"))
-      evaluations = require_integer(p.at("evaluations"), path + ".evaluations", 1,
-                                    std::int64_t{1} << 40);
-    const std::string name = require_string(require(p, path, "name"), path + ".name");
-    const json options = p.contains("options") ? p.at("options") : json::object();
-    require_object(options, path + ".options");
-    if (p.contains("targets") && p.contains("target_precisions"))
-      throw ConfigError(path + ": give either 'targets' or 'target_precisions', not both");
+    if (const auto own = p.find("evaluations")) evaluations = own->integer(1, std::int64_t{1} << 40);
+    const std::string name = p.at("name").string();
+    const json options = p.has("options") ? p.at("options").object().value() : json::object();
+    if (p.has("targets") && p.has("target_precisions"))
+      p.fail(": give either 'targets' or 'target_precisions', not both");
     std::vector<double> targets = default_targets, precisions = default_precisions;
-    if (p.contains("targets")) {
-      targets = parse_targets(p.at("targets"), path + ".targets");
+    if (const auto own = p.find("targets")) {
+      targets = parse_targets(*own);
       precisions.clear();
     }
-    if (p.contains("target_precisions")) {
-      precisions = parse_precisions(p.at("target_precisions"), path + ".target_precisions");
+    if (const auto own = p.find("target_precisions")) {
+      precisions = parse_precisions(*own);
       targets.clear();
     }
     // One entry, or one per point of its grid.
     std::vector<json> points{json::object()};
-    std::string label_template =
-        p.contains("label") ? require_string(p.at("label"), path + ".label") : name;
-    if (p.contains("grid")) points = expand_grid(p.at("grid"), options, path + ".grid");
+    std::string label_template = p.has("label") ? p.at("label").string() : name;
+    if (const auto grid = p.find("grid")) points = expand_grid(*grid, options);
     for (const json& point : points) {
-      const std::string where = p.contains("grid") ? path + " " + shown(point) : path;
+      const std::string where = p.has("grid") ? path + " " + shown(point) : path;
       json instance_options = options;
       for (const auto& [key, value] : point.items()) instance_options[key] = value;
       SuiteProblem sp;
       sp.name = name;
-      sp.label = require_label(json(grid_label(label_template, point)),
-                               where + (p.contains("label") ? ".label" : ".name"));
+      const json label = grid_label(label_template, point);
+      sp.label = require_label(JsonReader(label, "", where + (p.has("label") ? ".label" : ".name")));
       if (!problem_labels.insert(sp.label).second)
         throw ConfigError(where + ".label = '" + sp.label +
                           "' is used twice; give each problem instance its own label");
@@ -397,17 +313,17 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir, S
   });
 
   std::set<std::string> optimizer_labels;
-  for_each_entry(document, root, "optimizers", [&](const json& o, const std::string& path) {
-    check_keys(o, path, {"label", "name", "parameters"});
+  for_each_entry(document, "optimizers", [&](const JsonReader& o) {
+    const std::string& path = o.path();
+    o.only_keys({"label", "name", "parameters"}, true);
     SuiteOptimizer so;
-    so.name = require_string(require(o, path, "name"), path + ".name");
-    so.label = o.contains("label") ? require_label(o.at("label"), path + ".label")
-                                   : require_label(o.at("name"), path + ".name");
+    so.name = o.at("name").string();
+    so.label = require_label(o.has("label") ? o.at("label") : o.at("name"));
     if (!optimizer_labels.insert(so.label).second)
       throw ConfigError(path + ".label = '" + so.label +
                         "' is used twice; give each optimiser configuration its own label");
-    const json parameters = o.contains("parameters") ? o.at("parameters") : json::object();
-    require_object(parameters, path + ".parameters");
+    const json parameters =
+        o.has("parameters") ? o.at("parameters").object().value() : json::object();
     try {
       validate_entry(optimizer_registry(), so.name, parameters, path + ".name",
                      path + ".parameters");

@@ -10,6 +10,7 @@
 #include "optbench/core/errors.hpp"
 #include "optbench/core/file_io.hpp"
 #include "optbench/core/json_input.hpp"
+#include "optbench/core/json_reader.hpp"
 
 namespace optbench::heli {
 
@@ -125,69 +126,40 @@ Model mettler_r50() {
   return m;
 }
 
-Model model_from_json(const nlohmann::json& document, const std::string& origin) {
-  if (!document.is_object()) throw ConfigError(origin + ": a model file must be a JSON object");
-  static const char* const allowed[] = {"format", "name", "source", "notes", "parameters"};
-  for (const auto& [key, value] : document.items()) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
-    if (!ok) throw ConfigError(origin + ": unknown key '" + key + "'");
-  }
-  if (document.contains("format")) {
-    const auto& f = document.at("format");
-    if (!f.is_string() || f.get<std::string>() != "optbench-helicopter-model/1")
-      throw ConfigError(origin + ": format = " + f.dump() +
-                        " is not \"optbench-helicopter-model/1\"");
-  }
+Model model_from_json(const nlohmann::json& json_document, const std::string& origin) {
+  const JsonReader document(json_document, origin, "model");
+  document.only_keys({"format", "name", "source", "notes", "parameters"});
+  if (const auto f = document.find("format"))
+    if (!f->value().is_string() || f->value().get<std::string>() != "optbench-helicopter-model/1")
+      f->fail(" = " + f->shown() + " is not \"optbench-helicopter-model/1\"");
   Model m;
-  for (const char* key : {"name", "source", "notes"}) {
-    if (!document.contains(key)) continue;
-    const auto& v = document.at(key);
-    if (!v.is_string()) throw ConfigError(origin + ": " + key + " must be a string");
-    (key == std::string("name") ? m.name : key == std::string("source") ? m.source : m.notes) =
-        v.get<std::string>();
-  }
-  if (!document.contains("parameters") || !document.at("parameters").is_object())
-    throw ConfigError(origin + ": missing object 'parameters'");
-  const auto& params = document.at("parameters");
-  for (const auto& [key, value] : params.items())
+  if (const auto v = document.find("name")) m.name = v->string();
+  if (const auto v = document.find("source")) m.source = v->string();
+  if (const auto v = document.find("notes")) m.notes = v->string();
+  const JsonReader params = document.at("parameters").object();
+  for (const auto& [key, value] : params.members())
     if (index_of(key) < 0)
-      throw ConfigError(origin + ": unknown parameter '" + key + "' (known: " + known_names() +
-                        ")");
+      params.fail(": unknown parameter '" + shorten_for_message(key) + "' (known: " +
+                  known_names() + ")");
   for (auto name : parameter_names) {
-    const std::string key(name);
-    if (!params.contains(key)) throw ConfigError(origin + ": missing parameter '" + key + "'");
-    const auto& entry = params.at(key);
-    const nlohmann::json* number = &entry;
-    if (entry.is_object()) {
-      for (const auto& [k, v] : entry.items())
-        if (k != "value" && k != "unit" && k != "note")
-          throw ConfigError(origin + ": parameters." + key + ": unknown key '" + k + "'");
-      if (!entry.contains("value"))
-        throw ConfigError(origin + ": parameters." + key + ": missing 'value'");
+    const JsonReader entry = params.at(std::string(name));
+    JsonReader number = entry;
+    if (entry.value().is_object()) {
+      entry.only_keys({"value", "unit", "note"});
       // A unit, when given, must be the one the model is defined in: a value
       // in deg/s or ft where rad/s or m is meant is refused, not misread.
-      if (entry.contains("unit")) {
-        const auto& unit = entry.at("unit");
+      if (const auto unit = entry.find("unit")) {
         const std::string_view expected = parameter_unit(name);
-        if (!unit.is_string() || unit.get_ref<const std::string&>() != expected)
-          throw ConfigError(origin + ": parameters." + key + ".unit = " +
-                            unit.dump().substr(0, 80) + ", expected \"" + std::string(expected) +
-                            "\"");
+        if (!unit->value().is_string() || unit->value().get_ref<const std::string&>() != expected)
+          unit->fail(" = " + unit->shown() + ", expected \"" + std::string(expected) + "\"");
       }
-      number = &entry.at("value");
+      number = entry.at("value");
     }
-    if (!number->is_number())
-      throw ConfigError(origin + ": parameters." + key + " = " + number->dump().substr(0, 80) +
-                        " is not a number");
-    const double value = number->get<double>();
-    if (!std::isfinite(value))
-      throw ConfigError(origin + ": parameters." + key + " is not finite");
-    m.set(name, value);
+    m.set(name, number.finite_number());
   }
   if (!(m.get("tau") > 0.0))
-    throw ConfigError(origin + ": parameters.tau = " + std::to_string(m.get("tau")) +
-                      " must be positive (rotor time constant)");
+    params.at("tau").fail(" = " + std::to_string(m.get("tau")) +
+                          " must be positive (rotor time constant)");
   return m;
 }
 

@@ -9,6 +9,7 @@
 
 #include "optbench/core/errors.hpp"
 #include "optbench/core/json_input.hpp"
+#include "optbench/core/json_reader.hpp"
 
 namespace optbench::lqi {
 
@@ -20,200 +21,141 @@ constexpr const char* format_name = "optbench-lqi-plant/1";
 constexpr int max_samples = 10'000'000;
 constexpr int max_states = 200;
 
-// Error helper: every message is "<origin>: <json path>: <what>".
-struct Where {
-  const std::string& origin;
-  // Keys and names in `path` and `what` come from the file: both are cut
-  // short (a 50 MB key is quoted by its first characters and its size).
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw ConfigError(origin + ": " + shorten_for_message(path, 200) + ": " +
-                      shorten_for_message(what, 300));
-  }
-};
-
-std::string shown(const json& value) {
-  std::string s = value.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
-
-void only_keys(const Where& w, const json& object, const std::string& path,
-               std::initializer_list<const char*> allowed) {
-  for (const auto& [key, value] : object.items()) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
-    if (!ok) {
-      std::string known;
-      for (const char* a : allowed) known += (known.empty() ? "" : ", ") + std::string(a);
-      w.fail(path + "/" + key, "unknown key (known: " + known + ")");
-    }
-  }
-}
-
-const json& member(const Where& w, const json& object, const std::string& path, const char* key) {
-  if (!object.contains(key)) w.fail(path + "/" + key, "missing");
-  return object.at(key);
-}
-
-double finite_number(const Where& w, const json& value, const std::string& path) {
-  if (!value.is_number()) w.fail(path, "expected a number, got " + shown(value));
-  const double x = value.get<double>();
-  if (!std::isfinite(x)) w.fail(path, "must be finite, got " + shown(value));
-  return x;
-}
-
-std::string text(const Where& w, const json& value, const std::string& path) {
-  if (!value.is_string()) w.fail(path, "expected a string, got " + shown(value));
-  return value.get<std::string>();
-}
-
-std::vector<std::string> names(const Where& w, const json& value, const std::string& path,
-                               bool allow_empty) {
-  if (!value.is_array()) w.fail(path, "expected an array of names, got " + shown(value));
-  if (!allow_empty && value.empty()) w.fail(path, "must not be empty");
+std::vector<std::string> names(const JsonReader& value, bool allow_empty) {
+  if (!value.value().is_array()) value.fail(" must be an array of names, got " + value.shown());
+  if (!allow_empty && value.value().empty()) value.fail(" must not be empty");
   std::vector<std::string> out;
   std::set<std::string> seen;
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    const std::string item_path = path + "/" + std::to_string(i);
-    std::string name = text(w, value[i], item_path);
-    if (name.empty()) w.fail(item_path, "empty name");
-    if (!seen.insert(name).second) w.fail(item_path, "duplicate name \"" + name + "\"");
+  for (std::size_t i = 0; i < value.value().size(); ++i) {
+    std::string name = value[i].string();
+    if (name.empty()) value[i].fail(": empty name");
+    if (!seen.insert(name).second) value[i].fail(": duplicate name \"" + name + "\"");
     out.push_back(std::move(name));
   }
   return out;
 }
 
-int index_in(const Where& w, const std::vector<std::string>& list, const std::string& name,
-             const std::string& path, const std::string& what) {
+int index_in(const JsonReader& where, const std::vector<std::string>& list, const std::string& name,
+             const std::string& what) {
   for (std::size_t i = 0; i < list.size(); ++i)
     if (list[i] == name) return static_cast<int>(i);
   std::string known;
   for (const auto& s : list) known += (known.empty() ? "" : ", ") + s;
-  w.fail(path, "unknown " + what + " \"" + name + "\" (known: " + known + ")");
+  where.fail(": unknown " + what + " \"" + name + "\" (known: " + known + ")");
 }
 
-control::Matrix matrix(const Where& w, const json& value, const std::string& path, int rows,
-                       int cols) {
+control::Matrix matrix(const JsonReader& value, int rows, int cols) {
   const auto shape = std::to_string(rows) + "x" + std::to_string(cols);
-  if (!value.is_array() || static_cast<int>(value.size()) != rows)
-    w.fail(path, "expected " + shape + " (an array of " + std::to_string(rows) + " rows), got " +
-                     shown(value));
+  if (!value.value().is_array() || static_cast<int>(value.value().size()) != rows)
+    value.fail(": expected " + shape + " (an array of " + std::to_string(rows) + " rows), got " +
+               value.shown());
   control::Matrix m(rows, cols);
   for (int i = 0; i < rows; ++i) {
-    const auto row_path = path + "/" + std::to_string(i);
-    const json& row = value[static_cast<std::size_t>(i)];
-    if (!row.is_array() || static_cast<int>(row.size()) != cols)
-      w.fail(row_path, "expected a row of " + std::to_string(cols) + " numbers (" + shape +
-                           "), got " + shown(row));
-    for (int j = 0; j < cols; ++j)
-      m(i, j) = finite_number(w, row[static_cast<std::size_t>(j)], row_path + "/" + std::to_string(j));
+    const JsonReader row = value[static_cast<std::size_t>(i)];
+    if (!row.value().is_array() || static_cast<int>(row.value().size()) != cols)
+      row.fail(": expected a row of " + std::to_string(cols) + " numbers (" + shape + "), got " +
+               row.shown());
+    for (int j = 0; j < cols; ++j) m(i, j) = row[static_cast<std::size_t>(j)].finite_number();
   }
   return m;
 }
 
 // {"name": weight, ...} for diagonal weights outside the groups.
-void fixed_weights(const Where& w, const json& value, const std::string& path,
-                   const std::vector<std::string>& list, const std::string& what, bool positive,
-                   control::Vector& out) {
-  if (!value.is_object()) w.fail(path, "expected an object {name: weight}, got " + shown(value));
-  for (const auto& [key, entry] : value.items()) {
-    const auto entry_path = path + "/" + key;
-    const int i = index_in(w, list, key, entry_path, what);
-    const double x = finite_number(w, entry, entry_path);
+void fixed_weights(const JsonReader& value, const std::vector<std::string>& list,
+                   const std::string& what, bool positive, control::Vector& out) {
+  if (!value.value().is_object())
+    value.fail(": expected an object {name: weight}, got " + value.shown());
+  for (const auto& [key, entry] : value.members()) {
+    const int i = index_in(entry, list, key, what);
+    const double x = entry.finite_number();
     if (positive ? !(x > 0.0) : !(x >= 0.0))
-      w.fail(entry_path, std::string("weight must be ") + (positive ? "> 0" : ">= 0") + ", got " +
-                             shown(entry));
+      entry.fail(std::string(": weight must be ") + (positive ? "> 0" : ">= 0") + ", got " +
+                 entry.shown());
     out(i) = x;
   }
 }
 
 }  // namespace
 
-LqiPlant plant_from_json(const json& document, const std::string& origin) {
-  const Where w{origin};
-  if (!document.is_object()) w.fail("/", "a plant file must be a JSON object");
-  only_keys(w, document, "", {"format", "name", "source", "notes", "states", "inputs", "outputs",
-                               "A", "B", "C", "D", "tracked", "weights", "experiments",
-                               "fitness"});
-  if (!document.contains("format") || !document.at("format").is_string() ||
-      document.at("format").get<std::string>() != format_name)
-    w.fail("/format", std::string("must be \"") + format_name + "\", got " +
-                          (document.contains("format") ? shown(document.at("format")) : "nothing"));
+LqiPlant plant_from_json(const json& json_document, const std::string& origin) {
+  const JsonReader document(json_document, origin, "plant");
+  document.only_keys({"format", "name", "source", "notes", "states", "inputs", "outputs", "A", "B",
+                      "C", "D", "tracked", "weights", "experiments", "fitness"});
+  if (!document.has("format") || !document.at("format").value().is_string() ||
+      document.at("format").value().get<std::string>() != format_name)
+    document.fail(std::string(".format must be \"") + format_name + "\", got " +
+                  (document.has("format") ? document.at("format").shown() : "nothing"));
   LqiPlant plant;
-  if (document.contains("name")) plant.name = text(w, document.at("name"), "/name");
-  if (document.contains("source")) plant.source = text(w, document.at("source"), "/source");
-  if (document.contains("notes")) plant.notes = text(w, document.at("notes"), "/notes");
+  if (const auto v = document.find("name")) plant.name = v->string();
+  if (const auto v = document.find("source")) plant.source = v->string();
+  if (const auto v = document.find("notes")) plant.notes = v->string();
 
-  plant.states = names(w, member(w, document, "", "states"), "/states", false);
-  plant.inputs = names(w, member(w, document, "", "inputs"), "/inputs", false);
-  plant.outputs = names(w, member(w, document, "", "outputs"), "/outputs", false);
+  plant.states = names(document.at("states"), false);
+  plant.inputs = names(document.at("inputs"), false);
+  plant.outputs = names(document.at("outputs"), false);
   const int n = plant.n(), m = plant.m(), q = static_cast<int>(plant.outputs.size());
-  if (n > max_states) w.fail("/states", "at most " + std::to_string(max_states) + " states");
-  plant.A = matrix(w, member(w, document, "", "A"), "/A", n, n);
-  plant.B = matrix(w, member(w, document, "", "B"), "/B", n, m);
-  plant.C = matrix(w, member(w, document, "", "C"), "/C", q, n);
-  plant.D = document.contains("D") ? matrix(w, document.at("D"), "/D", q, m)
-                                   : control::Matrix::Zero(q, m);
+  if (n > max_states)
+    document.at("states").fail(": at most " + std::to_string(max_states) + " states");
+  plant.A = matrix(document.at("A"), n, n);
+  plant.B = matrix(document.at("B"), n, m);
+  plant.C = matrix(document.at("C"), q, n);
+  plant.D = document.has("D") ? matrix(document.at("D"), q, m) : control::Matrix::Zero(q, m);
 
-  const auto tracked = names(w, member(w, document, "", "tracked"), "/tracked", false);
+  const JsonReader tracked_in = document.at("tracked");
+  const auto tracked = names(tracked_in, false);
   for (std::size_t i = 0; i < tracked.size(); ++i)
-    plant.tracked.push_back(
-        index_in(w, plant.outputs, tracked[i], "/tracked/" + std::to_string(i), "output"));
+    plant.tracked.push_back(index_in(tracked_in[i], plant.outputs, tracked[i], "output"));
   if (plant.p() > m)
-    w.fail("/tracked", std::to_string(plant.p()) + " tracked outputs but only " +
-                           std::to_string(m) +
-                           " inputs: the integrators of LQI cannot all be controlled");
+    tracked_in.fail(": " + std::to_string(plant.p()) + " tracked outputs but only " +
+                    std::to_string(m) + " inputs: the integrators of LQI cannot all be controlled");
   plant.augmented_states = plant.states;
   for (const auto& t : tracked) {
     const std::string name = "int_" + t;
     for (const auto& s : plant.states)
       if (s == name)
-        w.fail("/states", "state name \"" + name + "\" clashes with the integrator of tracked "
-                          "output \"" + t + "\"");
+        document.at("states").fail(": state name \"" + name +
+                                   "\" clashes with the integrator of tracked output \"" + t +
+                                   "\"");
     plant.augmented_states.push_back(name);
   }
 
   // Weights.
-  const json& weights = member(w, document, "", "weights");
-  if (!weights.is_object()) w.fail("/weights", "expected an object, got " + shown(weights));
-  only_keys(w, weights, "/weights", {"groups", "fixed_states", "fixed_inputs"});
+  const JsonReader weights = document.at("weights");
+  if (!weights.value().is_object()) weights.fail(": expected an object, got " + weights.shown());
+  weights.only_keys({"groups", "fixed_states", "fixed_inputs"});
   plant.fixed_state_weights = control::Vector::Zero(n + plant.p());
   plant.fixed_input_weights = control::Vector::Ones(m);
-  if (weights.contains("fixed_states"))
-    fixed_weights(w, weights.at("fixed_states"), "/weights/fixed_states", plant.augmented_states,
-                  "state", false, plant.fixed_state_weights);
-  if (weights.contains("fixed_inputs"))
-    fixed_weights(w, weights.at("fixed_inputs"), "/weights/fixed_inputs", plant.inputs, "input",
-                  true, plant.fixed_input_weights);
-  const json& groups = member(w, weights, "/weights", "groups");
-  if (!groups.is_array() || groups.empty())
-    w.fail("/weights/groups", "expected a non-empty array of groups, got " + shown(groups));
+  if (const auto fixed = weights.find("fixed_states"))
+    fixed_weights(*fixed, plant.augmented_states, "state", false, plant.fixed_state_weights);
+  if (const auto fixed = weights.find("fixed_inputs"))
+    fixed_weights(*fixed, plant.inputs, "input", true, plant.fixed_input_weights);
+  const JsonReader groups = weights.at("groups");
+  if (!groups.value().is_array() || groups.value().empty())
+    groups.fail(": expected a non-empty array of groups, got " + groups.shown());
   std::vector<int> state_owner(static_cast<std::size_t>(n + plant.p()), -1);
   std::vector<int> input_owner(static_cast<std::size_t>(m), -1);
   std::set<std::string> group_names;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    const std::string path = "/weights/groups/" + std::to_string(g);
-    const json& entry = groups[g];
-    if (!entry.is_object()) w.fail(path, "expected an object, got " + shown(entry));
-    only_keys(w, entry, path, {"name", "states", "inputs", "bounds"});
+  for (std::size_t g = 0; g < groups.value().size(); ++g) {
+    const JsonReader entry = groups[g];
+    if (!entry.value().is_object()) entry.fail(": expected an object, got " + entry.shown());
+    entry.only_keys({"name", "states", "inputs", "bounds"});
     WeightGroup group;
-    group.name = entry.contains("name") ? text(w, entry.at("name"), path + "/name")
-                                        : "z" + std::to_string(g + 1);
+    group.name = entry.has("name") ? entry.at("name").string() : "z" + std::to_string(g + 1);
     if (!group_names.insert(group.name).second)
-      w.fail(path + "/name", "duplicate group name \"" + group.name + "\"");
+      entry.at("name").fail(": duplicate group name \"" + group.name + "\"");
     // The group's states or inputs (`key`), each in one group at most.
     const auto take = [&](const char* key, const std::vector<std::string>& known, const char* kind,
                           std::vector<int>& owners, std::vector<int>& members) {
-      if (!entry.contains(key)) return;
-      const std::string list_path = path + "/" + key;
-      const auto list = names(w, entry.at(key), list_path, true);
+      const auto given = entry.find(key);
+      if (!given) return;
+      const auto list = names(*given, true);
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const auto item = list_path + "/" + std::to_string(i);
-        const int k = index_in(w, known, list[i], item, kind);
+        const JsonReader item = (*given)[i];
+        const int k = index_in(item, known, list[i], kind);
         auto& owner = owners[static_cast<std::size_t>(k)];
         if (owner >= 0)
-          w.fail(item, std::string(kind) + " \"" + list[i] + "\" is already in group " +
-                           std::to_string(owner));
+          item.fail(": " + std::string(kind) + " \"" + list[i] + "\" is already in group " +
+                    std::to_string(owner));
         owner = static_cast<int>(g);
         members.push_back(k);
       }
@@ -221,88 +163,81 @@ LqiPlant plant_from_json(const json& document, const std::string& origin) {
     take("states", plant.augmented_states, "state", state_owner, group.states);
     take("inputs", plant.inputs, "input", input_owner, group.inputs);
     if (group.states.empty() && group.inputs.empty())
-      w.fail(path, "a group needs at least one state or input");
-    if (entry.contains("bounds")) {
-      const json& b = entry.at("bounds");
-      if (!b.is_array() || b.size() != 2)
-        w.fail(path + "/bounds", "expected [lower, upper] exponents, got " + shown(b));
-      group.lower = finite_number(w, b[0], path + "/bounds/0");
-      group.upper = finite_number(w, b[1], path + "/bounds/1");
+      entry.fail(": a group needs at least one state or input");
+    if (const auto b = entry.find("bounds")) {
+      if (!b->value().is_array() || b->value().size() != 2)
+        b->fail(": expected [lower, upper] exponents, got " + b->shown());
+      group.lower = (*b)[0].finite_number();
+      group.upper = (*b)[1].finite_number();
       if (!(group.lower < group.upper))
-        w.fail(path + "/bounds", "lower must be below upper, got " + shown(b));
+        b->fail(": lower must be below upper, got " + b->shown());
       if (group.lower < -300.0 || group.upper > 300.0)
-        w.fail(path + "/bounds", "exponents must lie in [-300, 300], got " + shown(b));
+        b->fail(": exponents must lie in [-300, 300], got " + b->shown());
     }
     plant.groups.push_back(std::move(group));
   }
   for (int s = 0; s < n + plant.p(); ++s)
     if (state_owner[static_cast<std::size_t>(s)] >= 0 && plant.fixed_state_weights(s) != 0.0)
-      w.fail("/weights/fixed_states/" + plant.augmented_states[static_cast<std::size_t>(s)],
-             "state is also in a weight group");
-  if (weights.contains("fixed_inputs"))
-    for (const auto& [key, value] : weights.at("fixed_inputs").items())
+      weights.at("fixed_states")
+          .at(plant.augmented_states[static_cast<std::size_t>(s)])
+          .fail(": state is also in a weight group");
+  if (const auto fixed = weights.find("fixed_inputs"))
+    for (const auto& [key, value] : fixed->members())
       for (int u = 0; u < m; ++u)
         if (plant.inputs[static_cast<std::size_t>(u)] == key &&
             input_owner[static_cast<std::size_t>(u)] >= 0)
-          w.fail("/weights/fixed_inputs/" + key, "input is also in a weight group");
+          value.fail(": input is also in a weight group");
 
   // Experiments.
-  const json& experiments = member(w, document, "", "experiments");
-  if (!experiments.is_object())
-    w.fail("/experiments", "expected an object, got " + shown(experiments));
-  only_keys(w, experiments, "/experiments", {"steps", "duration", "sample_time"});
-  const json& steps = member(w, experiments, "/experiments", "steps");
-  if (!steps.is_array() || steps.empty())
-    w.fail("/experiments/steps", "expected a non-empty array of steps, got " + shown(steps));
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const std::string path = "/experiments/steps/" + std::to_string(i);
-    const json& entry = steps[i];
-    if (!entry.is_object()) w.fail(path, "expected an object, got " + shown(entry));
-    only_keys(w, entry, path, {"output", "amplitude"});
+  const JsonReader experiments = document.at("experiments");
+  if (!experiments.value().is_object())
+    experiments.fail(": expected an object, got " + experiments.shown());
+  experiments.only_keys({"steps", "duration", "sample_time"});
+  const JsonReader steps = experiments.at("steps");
+  if (!steps.value().is_array() || steps.value().empty())
+    steps.fail(": expected a non-empty array of steps, got " + steps.shown());
+  for (std::size_t i = 0; i < steps.value().size(); ++i) {
+    const JsonReader entry = steps[i];
+    if (!entry.value().is_object()) entry.fail(": expected an object, got " + entry.shown());
+    entry.only_keys({"output", "amplitude"});
     StepExperiment step;
-    const std::string output = text(w, member(w, entry, path, "output"), path + "/output");
-    step.tracked = index_in(w, tracked, output, path + "/output", "tracked output");
-    if (entry.contains("amplitude")) {
-      step.amplitude = finite_number(w, entry.at("amplitude"), path + "/amplitude");
-      if (step.amplitude == 0.0) w.fail(path + "/amplitude", "must not be 0");
+    const JsonReader output = entry.at("output");
+    step.tracked = index_in(output, tracked, output.string(), "tracked output");
+    if (const auto amplitude = entry.find("amplitude")) {
+      step.amplitude = amplitude->finite_number();
+      if (step.amplitude == 0.0) amplitude->fail(": must not be 0");
     }
     plant.steps.push_back(step);
   }
-  if (experiments.contains("duration")) {
-    plant.duration = finite_number(w, experiments.at("duration"), "/experiments/duration");
-    if (!(plant.duration > 0.0))
-      w.fail("/experiments/duration", "must be > 0, got " + shown(experiments.at("duration")));
+  if (const auto duration = experiments.find("duration")) {
+    plant.duration = duration->finite_number();
+    if (!(plant.duration > 0.0)) duration->fail(": must be > 0, got " + duration->shown());
   }
-  if (experiments.contains("sample_time")) {
-    plant.sample_time =
-        finite_number(w, experiments.at("sample_time"), "/experiments/sample_time");
-    if (!(plant.sample_time > 0.0))
-      w.fail("/experiments/sample_time",
-             "must be > 0, got " + shown(experiments.at("sample_time")));
+  if (const auto sample_time = experiments.find("sample_time")) {
+    plant.sample_time = sample_time->finite_number();
+    if (!(plant.sample_time > 0.0)) sample_time->fail(": must be > 0, got " + sample_time->shown());
   }
   const double ratio = plant.duration / plant.sample_time;
   const double whole = std::round(ratio);
   if (!(whole >= 1.0) || whole > max_samples || std::abs(ratio - whole) > 1e-9 * whole)
-    w.fail("/experiments/duration",
-           "duration / sample_time = " + std::to_string(ratio) +
-               " must be a whole number of samples between 1 and " + std::to_string(max_samples));
+    experiments.fail(".duration: duration / sample_time = " + std::to_string(ratio) +
+                     " must be a whole number of samples between 1 and " +
+                     std::to_string(max_samples));
   plant.samples = static_cast<int>(whole);
 
-  if (document.contains("fitness")) {
-    const json& fitness = document.at("fitness");
-    if (!fitness.is_object()) w.fail("/fitness", "expected an object, got " + shown(fitness));
-    only_keys(w, fitness, "/fitness", {"itae", "effort", "effort_on"});
-    if (fitness.contains("effort_on")) {
-      const json& on = fitness.at("effort_on");
-      if (!on.is_string() || (on != "deviation" && on != "input"))
-        w.fail("/fitness/effort_on", "must be \"deviation\" or \"input\", got " + shown(on));
-      plant.effort_on = on == "input" ? EffortOn::input : EffortOn::deviation;
+  if (const auto fitness = document.find("fitness")) {
+    if (!fitness->value().is_object()) fitness->fail(": expected an object, got " + fitness->shown());
+    fitness->only_keys({"itae", "effort", "effort_on"});
+    if (const auto on = fitness->find("effort_on")) {
+      if (!on->value().is_string() || (on->value() != "deviation" && on->value() != "input"))
+        on->fail(": must be \"deviation\" or \"input\", got " + on->shown());
+      plant.effort_on = on->value() == "input" ? EffortOn::input : EffortOn::deviation;
     }
     for (const char* key : {"itae", "effort"}) {
-      if (!fitness.contains(key)) continue;
-      const std::string path = std::string("/fitness/") + key;
-      const double x = finite_number(w, fitness.at(key), path);
-      if (!(x >= 0.0)) w.fail(path, "must be >= 0, got " + shown(fitness.at(key)));
+      const auto weight = fitness->find(key);
+      if (!weight) continue;
+      const double x = weight->finite_number();
+      if (!(x >= 0.0)) weight->fail(": must be >= 0, got " + weight->shown());
       (key == std::string("itae") ? plant.itae_weight : plant.effort_weight) = x;
     }
   }

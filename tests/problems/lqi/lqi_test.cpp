@@ -245,29 +245,29 @@ TEST(LqiValidation, ErrorsNameTheJsonPath) {
     d[where] = value;
     return d;
   };
-  expect_error(with("/format"_json_pointer, "other"), "/format");
-  expect_error(with("/A"_json_pointer, json::array({json::array({1.0, 2.0})})), "/A/0");
-  expect_error(with("/A/0/0"_json_pointer, "x"), "/A/0/0: expected a number");
+  expect_error(with("/format"_json_pointer, "other"), "plant.format must be \"optbench-lqi-plant/1\", got \"other\"");
+  expect_error(with("/A"_json_pointer, json::array({json::array({1.0, 2.0})})), "plant.A[0]: expected a row of 1 numbers");
+  expect_error(with("/A/0/0"_json_pointer, "x"), "plant.A[0][0] must be a number, got \"x\"");
   expect_error(with("/B"_json_pointer, json::array({json::array({1.0}), json::array({1.0})})),
-               "/B: expected 1x1");
-  expect_error(with("/tracked/0"_json_pointer, "nope"), "/tracked/0: unknown output \"nope\"");
+               "plant.B: expected 1x1");
+  expect_error(with("/tracked/0"_json_pointer, "nope"), "plant.tracked[0]: unknown output \"nope\"");
   expect_error(with("/weights/groups/0/states/0"_json_pointer, "q"),
-               "/weights/groups/0/states/0: unknown state \"q\"");
+               "plant.weights.groups[0].states[0]: unknown state \"q\"");
   expect_error(with("/weights/groups/1/states/0"_json_pointer, "x"),
-               "/weights/groups/1/states/0: state \"x\" is already in group 0");
+               "plant.weights.groups[1].states[0]: state \"x\" is already in group 0");
   expect_error(with("/weights/groups/0/bounds"_json_pointer, json::array({3.0, 1.0})),
-               "/weights/groups/0/bounds: lower must be below upper");
+               "plant.weights.groups[0].bounds: lower must be below upper");
   expect_error(with("/weights/fixed_inputs"_json_pointer, json{{"u", 0.0}}),
-               "/weights/fixed_inputs/u");
+               "plant.weights.fixed_inputs.u: weight must be > 0, got 0.0");
   expect_error(with("/experiments/steps/0/output"_json_pointer, "x"),
-               "/experiments/steps/0/output: unknown tracked output \"x\"");
+               "plant.experiments.steps[0].output: unknown tracked output \"x\"");
   expect_error(with("/experiments/sample_time"_json_pointer, 0.003),
-               "/experiments/duration: duration / sample_time");
+               "plant.experiments.duration: duration / sample_time");
   expect_error(with("/experiments/steps/0/amplitude"_json_pointer, 0.0),
-               "/experiments/steps/0/amplitude: must not be 0");
-  expect_error(with("/fitness"_json_pointer, json{{"itae", -1.0}}), "/fitness/itae");
-  expect_error(with("/colour"_json_pointer, "red"), "/colour: unknown key");
-  expect_error(with("/states"_json_pointer, json::array({"x", "x"})), "/states/1: duplicate");
+               "plant.experiments.steps[0].amplitude: must not be 0");
+  expect_error(with("/fitness"_json_pointer, json{{"itae", -1.0}}), "plant.fitness.itae: must be >= 0, got -1.0");
+  expect_error(with("/colour"_json_pointer, "red"), "plant: unknown key 'colour'");
+  expect_error(with("/states"_json_pointer, json::array({"x", "x"})), "plant.states[1]: duplicate name \"x\"");
   json two_tracked = good;
   two_tracked["outputs"] = {"y", "y2"};
   two_tracked["C"] = {{1.0}, {2.0}};
@@ -275,7 +275,7 @@ TEST(LqiValidation, ErrorsNameTheJsonPath) {
   expect_error(two_tracked, "2 tracked outputs but only 1 inputs");
   json no_d = good;
   no_d.erase("weights");
-  expect_error(no_d, "/weights: missing");
+  expect_error(no_d, "plant.weights is required but missing");
 }
 
 TEST(LqiPlantFile, RoundTripsThroughJson) {
@@ -332,7 +332,7 @@ TEST(LqiPlantFile, DeepHugeAndDuplicateInputsAreConfigErrors) {
   json big_name = first_order(1.0, 1.0, 1.0);
   big_name["tracked"] = {std::string(1'000'000, 'y')};
   const std::string unknown_output = message_of(write("big-name.json", big_name.dump()));
-  EXPECT_NE(unknown_output.find("/tracked/0"), std::string::npos) << unknown_output.substr(0, 400);
+  EXPECT_NE(unknown_output.find("plant.tracked[0]: unknown output"), std::string::npos) << unknown_output.substr(0, 400);
   EXPECT_LT(unknown_output.size(), 1000u);
 }
 
@@ -536,7 +536,7 @@ TEST(LqiEffort, TheOptionAndTheFileFieldAreChecked) {
     (void)plant_from_json(bad, "spring");
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("/fitness/effort_on"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plant.fitness.effort_on: must be"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("absolute"), std::string::npos) << e.what();
   }
   EXPECT_EQ(plant_from_json(plant_to_json(plant_from_json(mass_spring("input"), "s")), "s").effort_on,
