@@ -1,6 +1,8 @@
 // `optbench run SUITE --out DIR`: runs a suite (see harness/runner.hpp) on
 // this machine's threads, as one shard of a job array (--shard I/N), or,
 // under mpirun, over MPI ranks (harness/mpi_backend.hpp).
+// `optbench check SUITE`: the same validation of the suite file, nothing run
+// or written (exit 0, or 2 with the message naming the field and value).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -115,5 +117,22 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   });
 }
 
+void add_check_command(CLI::App& app, Dispatch& dispatch) {
+  const auto cmd_and_options = add_command<std::string>(
+      app, "check",
+      "Validate a suite file as `run` does (every problem and optimiser built once), "
+      "run nothing and write nothing: exit 0, or 2 with the message");
+  CLI::App* const cmd = cmd_and_options.first;
+  const auto suite_path = cmd_and_options.second;
+  cmd->add_option("suite", *suite_path, "suite file (see harness/README.md)")->required();
+  on_chosen(cmd, dispatch, [suite_path] {
+    const Suite suite = load_suite_file(*suite_path);
+    std::cout << "ok: " << *suite_path << ": " << suite.problems.size() << " problems x "
+              << suite.optimizers.size() << " optimisers x " << suite.runs << " runs\n";
+    return 0;
+  });
+}
+
 OPTBENCH_REGISTER_COMMAND("run", 50, add_run_command);
+OPTBENCH_REGISTER_COMMAND("check", 51, add_check_command);
 }  // namespace optbench::cli

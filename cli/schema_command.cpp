@@ -4,7 +4,9 @@
 // ranges, choices, defaults and descriptions (core/parameters.hpp). It
 // mirrors harness/suite.cpp's checks; the suite parser stays the authority
 // (it also checks what a schema cannot, such as unique labels).
+#include <cstdint>
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -47,6 +49,24 @@ json parameters_schema(const std::vector<ParameterSpec>& specs) {
   return {{"type", "object"}, {"properties", properties}, {"additionalProperties", false}};
 }
 
+// A suite label (harness/suite.cpp require_label): 1-64 characters, no quotes
+// or path separators, starting with a letter or digit.
+const json label_schema = {{"type", "string"}, {"pattern", "^[A-Za-z0-9][A-Za-z0-9._+-]{0,63}$"}};
+
+// A problem's "grid": a non-empty object whose keys are the problem's options,
+// each a non-empty array of scalar values (harness/suite.cpp expand_grid).
+json grid_schema(const std::vector<ParameterSpec>& specs) {
+  json names = json::array();
+  for (const auto& spec : specs) names.push_back(spec.name);
+  return {{"type", "object"},
+          {"minProperties", 1},
+          {"propertyNames", {{"enum", names}}},
+          {"additionalProperties",
+           {{"type", "array"},
+            {"minItems", 1},
+            {"items", {{"type", {"number", "string", "boolean"}}}}}}};
+}
+
 template <class Registry>
 json entries_schema(const Registry& registry, const char* options_key,
                     const json& extra_properties) {
@@ -56,50 +76,75 @@ json entries_schema(const Registry& registry, const char* options_key,
     properties["label"] = {{"type", "string"}};
     properties["name"] = {{"const", e.name}, {"description", e.summary}};
     properties[options_key] = parameters_schema(e.parameters);
+    properties["$schema"] = {{"type", "string"}};
     properties["_comment"] = json::object();
-    variants.push_back({{"type", "object"},
-                        {"properties", properties},
-                        {"required", {"name"}},
-                        {"additionalProperties", false}});
+    json variant{{"type", "object"},
+                 {"properties", properties},
+                 {"required", {"name"}},
+                 {"additionalProperties", false}};
+    if (std::string(options_key) == "options") {
+      // A grid entry's label is a template ("{key}" placeholders, values
+      // appended): only a label without a grid is one as written.
+      variant["properties"]["grid"] = grid_schema(e.parameters);
+      variant["if"] = {{"not", {{"required", {"grid"}}}}};
+      variant["then"] = {{"properties", {{"label", label_schema}}}};
+    } else {
+      variant["properties"]["label"] = label_schema;
+    }
+    variants.push_back(std::move(variant));
   }
   return {{"type", "array"}, {"minItems", 1}, {"items", {{"oneOf", variants}}}};
 }
 
 json suite_schema() {
   const json count = {{"type", "integer"}, {"minimum", 1}, {"maximum", 1099511627776LL}};
+  const json optional_count = {{"type", {"integer", "null"}}, {"minimum", 1},
+                               {"maximum", 1099511627776LL}};
   const json numbers = {{"type", "array"}, {"items", {{"type", "number"}}}};
-  const json problem_extra = {{"grid", {{"type", "object"}}},
-                              {"targets", numbers},
+  const json problem_extra = {{"targets", numbers},
                               {"target_precisions", numbers},
                               {"evaluations", count}};
+  // One of targets and target_precisions, at the top and in a problem.
+  const json not_both = {{"not", {{"required", {"targets", "target_precisions"}}}}};
+  json problems = entries_schema(problem_registry(), "options", problem_extra);
+  problems["items"]["allOf"] = {not_both};
   json properties{
       {"$schema", {{"type", "string"}}},
       {"_comment", json::object()},
-      {"name", {{"type", "string"}}},
+      {"name", label_schema},
       {"description", {{"type", "string"}}},
-      {"master_seed", {{"type", "integer"}, {"minimum", 0}}},
-      {"runs", count},
+      {"master_seed",
+       {{"type", "integer"}, {"minimum", 0}, {"maximum", std::numeric_limits<std::uint64_t>::max()}}},
+      {"runs", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100000}}},
       {"budget",
        {{"type", "object"},
         {"properties",
-         {{"evaluations", count},
-          {"evaluations_per_dimension", count},
-          {"iterations", count},
+         {{"evaluations", optional_count},
+          {"evaluations_per_dimension",
+           {{"type", "integer"}, {"minimum", 1}, {"maximum", 1073741824}}},
+          {"iterations", optional_count},
+          {"$schema", {{"type", "string"}}},
           {"_comment", json::object()}}},
+        // A budget per run or per run and variable, not both ("evaluations":
+        // null is how a stored per-dimension suite reads).
+        {"oneOf",
+         {{{"required", {"evaluations"}}, {"properties", {{"evaluations", {{"type", "integer"}}}}}},
+          {{"required", {"evaluations_per_dimension"}}}}},
         {"additionalProperties", false}}},
       {"max_evaluation_seconds", {{"type", "number"}, {"exclusiveMinimum", 0}}},
       {"targets", numbers},
       {"target_precisions", numbers},
       {"plugins", {{"type", "array"}}},
-      {"problems", entries_schema(problem_registry(), "options", problem_extra)},
+      {"problems", problems},
       {"optimizers", entries_schema(optimizer_registry(), "parameters", json::object())}};
   return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
           {"title", "optbench suite file"},
           {"description", "Generated by `optbench schema` from the registered problems and "
                           "optimisers (plugins given with --plugin included)."},
           {"type", "object"},
-          {"required", {"name", "problems", "optimizers"}},
+          {"required", {"name", "master_seed", "runs", "budget", "problems", "optimizers"}},
           {"properties", properties},
+          {"allOf", {not_both}},
           {"additionalProperties", false}};
 }
 

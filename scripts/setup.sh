@@ -9,6 +9,7 @@ packages=(
   python3-matplotlib python3-numpy
   openmpi-bin libopenmpi-dev
   pybind11-dev python3-pybind11 python3-dev python3-pandas python3-pytest python3-scipy
+  python3-jsonschema
   ccache
 )
 # Optional extras: pagmo for the comparison bench, clang for fuzzing.

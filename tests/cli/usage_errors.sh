@@ -85,6 +85,18 @@ expect 2 "--out" sysid identify --records "$work/rec" --out /nonexistent/x.json
 # FIFOs are refused, not waited on.
 printf '{"name": "s", "master_seed": 1, "runs": 1, "budget": {"evaluations": 20}, "problems": [{"name": "sphere", "options": {"dimension": 2}}], "optimizers": [{"name": "de"}]}' >"$work/small.json"
 expect 2 "--out: an empty name" run "$work/small.json" --out ''
+# check: the run's validation only; a good suite exits 0 and writes nothing.
+sed 's/"runs": 1/"runs": 1.0/' "$work/small.json" >"$work/runs-float.json"
+expect 2 "suite.runs must be an integer, got number 1.0" check "$work/runs-float.json"
+printf '{"name": "s", "master_seed": 1, "runs": 1, "budget": {"evaluations": 20}, "problems": [{"name": "lqi-tuning", "options": {"plant": "%s"}}], "optimizers": [{"name": "de"}]}' "$work/deep-plant.json" >"$work/deep-plant-suite.json"
+expect 2 "plant file '$work/deep-plant.json'" check "$work/deep-plant-suite.json"
+before="$(ls -A "$work")"
+if "$bin" check "$work/small.json" | grep -qF "ok: $work/small.json: 1 problems x 1 optimisers x 1 runs" &&
+    [[ "$(ls -A "$work")" == "$before" ]]; then
+  echo "ok: check accepts a good suite and writes nothing"
+else
+  echo "FAIL: check small.json"; failures=$((failures + 1))
+fi
 expect 2 "--out: the name '$work/a\x0ab' has a control character" run "$work/small.json" --out "$work/a"$'\n'"b"
 expect 2 "--out: an empty name" optimize --problem sphere --budget 10 --out ''
 expect 2 "has a control character" optimize --problem sphere --budget 10 --out "$work/x"$'\t'".json"
