@@ -6,6 +6,7 @@
 
 #include "optbench/core/errors.hpp"
 #include "optbench/core/json_input.hpp"
+#include "optbench/core/json_reader.hpp"
 
 namespace optbench::command {
 
@@ -13,27 +14,27 @@ void read_reply(const std::string& line, std::int64_t id, Eigen::Index count,
                 Eigen::Ref<Eigen::VectorXd> values) {
   using nlohmann::json;
   const std::string field = "command reply";
-  const json reply = parse_json_text(field, line);  // limits, duplicates, escaped quotes
-  const auto shown = [](const json& v) { return shorten_for_message(v.dump()); };
-  if (!reply.is_object() || !reply.contains("id") || !reply.contains("f"))
+  const json parsed = parse_json_text(field, line);  // limits, duplicates, escaped quotes
+  if (!parsed.is_object() || !parsed.contains("id") || !parsed.contains("f"))
     throw ConfigError(field + " lacks \"id\" or \"f\": '" + shorten_for_message(line) + "'");
-  const json& got_id = reply.at("id");
-  if (!got_id.is_number_integer() || got_id.get<std::int64_t>() != id)
-    throw ConfigError(field + " id = " + shown(got_id) + " for request " + std::to_string(id));
-  const json& f = reply.at("f");
-  if (!f.is_array() || static_cast<Eigen::Index>(f.size()) != count)
-    throw ConfigError(field + " f has " +
-                      (f.is_array() ? std::to_string(f.size()) + " values" : "'" + shown(f) + "'") +
-                      " for " + std::to_string(count) + " candidates");
+  const JsonReader reply(parsed, "", field);  // paths "command reply.f[2]"
+  const JsonReader got_id = reply.at("id");
+  if (!got_id.value().is_number_integer() || got_id.value().get<std::int64_t>() != id)
+    got_id.fail(" = " + got_id.shown() + " for request " + std::to_string(id));
+  const JsonReader f = reply.at("f");
+  if (!f.value().is_array() || static_cast<Eigen::Index>(f.value().size()) != count)
+    f.fail(" has " +
+           (f.value().is_array() ? std::to_string(f.value().size()) + " values"
+                                 : "'" + f.shown() + "'") +
+           " for " + std::to_string(count) + " candidates");
   for (Eigen::Index i = 0; i < count; ++i) {
-    const json& v = f[static_cast<std::size_t>(i)];
-    if (v.is_null())
+    const JsonReader v = f[static_cast<std::size_t>(i)];
+    if (v.value().is_null())
       values(i) = std::numeric_limits<double>::quiet_NaN();
-    else if (v.is_number())
-      values(i) = v.get<double>();
+    else if (v.value().is_number())
+      values(i) = v.value().get<double>();
     else
-      throw ConfigError(field + " f[" + std::to_string(i) + "] = " + shown(v) +
-                        " is neither a number nor null");
+      v.fail(" = " + v.shown() + " is neither a number nor null");
   }
 }
 

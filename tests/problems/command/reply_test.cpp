@@ -44,9 +44,9 @@ TEST(CommandReply, RefusesWhatTheOtherReadersRefuse) {
   EXPECT_NE(refusal(R"({"id":1,"f":[1,2],"f":[0,0]})").find("duplicate key 'f'"), std::string::npos);
   const std::string deep = "{\"id\":1,\"f\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
   EXPECT_NE(refusal(deep).find("nested deeper than"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":2,"f":[1,2]})").find("id = 2 for request 1"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":1,"f":[1]})").find("1 values for 2 candidates"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":1,"f":["1",2]})").find("f[0]"), std::string::npos);
+  EXPECT_NE(refusal(R"({"id":2,"f":[1,2]})").find("command reply.id = 2 for request 1"), std::string::npos);
+  EXPECT_NE(refusal(R"({"id":1,"f":[1]})").find("command reply.f has 1 values for 2 candidates"), std::string::npos);
+  EXPECT_NE(refusal(R"({"id":1,"f":["1",2]})").find("command reply.f[0] = \"1\" is neither a number nor null"), std::string::npos);
 }
 
 TEST(CommandReply, MessagesQuoteBadBytesEscaped) {
