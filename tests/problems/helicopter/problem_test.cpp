@@ -89,12 +89,14 @@ TEST(HelicopterProblem, ModelLoaderNamesTheBadParameter) {
   {
     nlohmann::json doc = good;
     doc["parameters"].erase("M_a");
-    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); }, "M_a");
+    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); },
+                        "test: model.parameters.M_a is required but missing");
   }
   {
     nlohmann::json doc = good;
     doc["parameters"]["Q_x"] = 1.0;
-    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); }, "Q_x");
+    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); },
+                        "test: model.parameters: unknown parameter 'Q_x'");
   }
   {
     nlohmann::json doc = good;
@@ -104,12 +106,14 @@ TEST(HelicopterProblem, ModelLoaderNamesTheBadParameter) {
   {
     nlohmann::json doc = good;
     doc["parameters"]["L_b"]["unit"] = "deg/s^2";  // a unit other than the model's
-    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); }, "L_b.unit");
+    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); },
+                        "test: model.parameters.L_b.unit = \"deg/s^2\", expected \"1/s^2\"");
   }
   {
     nlohmann::json doc = good;
     doc["parameters"]["Z_col"]["value"] = "fast";
-    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); }, "Z_col");
+    expect_config_error([&] { (void)heli::model_from_json(doc, "test"); },
+                        "test: model.parameters.Z_col.value must be a number, got \"fast\"");
   }
   const std::string path = temporary_path("bad.json");
   write(path, "{\"parameters\": {\"X_u\": ");
