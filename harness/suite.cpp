@@ -66,6 +66,8 @@ std::vector<double> parse_targets(const JsonReader& v) {
   return targets;
 }
 
+// Constructs the object once so its factory validates everything the
+// declared specs cannot (e.g. an odd ABC colony, an unreadable model file).
 template <class T>
 std::unique_ptr<T> validate_entry(const Registry<T>& registry, const std::string& name,
                                   const json& given, const std::string& name_path,
