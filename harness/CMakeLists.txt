@@ -15,6 +15,7 @@ add_library(optbench_harness STATIC
   job_list.cpp
   runner.cpp
   stats.cpp
+  results_table.cpp
   report.cpp
   controller_report.cpp
   export_ioh.cpp

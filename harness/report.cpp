@@ -235,35 +235,6 @@ struct SplitMix {
 
 }  // namespace
 
-std::string round_trip_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char text[64];
-  const auto result = std::to_chars(text, text + sizeof text, v);
-  return std::string(text, result.ptr);
-}
-
-ProblemFacts problem_facts(const std::string& name, const std::string& options_json) {
-  ProblemFacts f;
-  const json options = json::parse(options_json);
-  if (options.is_object()) {
-    if (options.contains("function") && options["function"].is_number_integer())
-      f.function = options["function"].get<std::int64_t>();
-    if (options.contains("instance") && options["instance"].is_number_integer())
-      f.instance = options["instance"].get<std::int64_t>();
-  }
-  try {
-    const auto p = problem_registry().make(name, options);
-    f.dimension = static_cast<std::int64_t>(p->bounds().lower.size());
-    f.f_opt = p->known_optimum();
-  } catch (...) {
-    if (options.is_object() && options.contains("dimension") &&
-        options["dimension"].is_number_integer())
-      f.dimension = options["dimension"].get<std::int64_t>();
-  }
-  return f;
-}
-
 std::optional<double> best_after(const RunRecord& r, std::int64_t evaluations) {
   std::optional<double> best;
   for (std::size_t i = 0; i < r.trace.evaluations.size(); ++i) {
@@ -368,58 +339,6 @@ std::size_t export_csv(const fs::path& dir, std::size_t* failed_runs) {
 
 namespace {
 
-using Facts = std::map<std::string, ProblemFacts>;  // by problem label
-
-Facts facts_of(const json& suite) {
-  Facts facts;
-  for (const auto& p : suite.at("problems"))
-    facts[p.at("label")] = problem_facts(p.at("name"), p.at("options").dump());
-  return facts;
-}
-
-std::string optional_text(const std::optional<std::int64_t>& v) {
-  return v ? std::to_string(*v) : std::string("NA");  // R's and pandas' missing value
-}
-
-// runs.csv: one line per run.
-std::string runs_csv(const std::vector<RunRecord>& records, const Facts& facts) {
-  std::ostringstream runs;
-  runs << "run_id,problem,problem_name,dimension,function,instance,optimizer,optimizer_name,run,"
-          "seed,best_value,f_opt,precision,evaluations,iterations,stop_reason,failed_evaluations,"
-          "wall_seconds\n";
-  for (const auto& rec : records) {
-    const ProblemFacts& f = facts.at(rec.problem_label);
-    runs << rec.id() << "," << rec.problem_label << "," << rec.problem_name << "," << f.dimension
-         << "," << optional_text(f.function) << "," << optional_text(f.instance) << ","
-         << rec.optimizer_label << "," << rec.optimizer_name << "," << rec.run << "," << rec.seed
-         << "," << number(rec.result.best_value) << "," << (f.f_opt ? number(*f.f_opt) : "NA") << ","
-         << (f.f_opt ? number(*precision_of(rec.result.best_value, f.f_opt)) : "NA") << ","
-         << rec.result.evaluations << "," << rec.result.iterations << "," << to_string(rec.result.stop_reason) << "," << rec.result.failed_evaluations << ","
-         << number(rec.wall_seconds) << "\n";
-  }
-  return runs.str();
-}
-
-// convergence.csv and iterations.csv: the traces in long form.
-std::pair<std::string, std::string> trace_csvs(const std::vector<RunRecord>& records,
-                                               const Facts& facts) {
-  std::ostringstream convergence, iterations;
-  convergence << "run_id,problem,optimizer,run,evaluation,best,precision\n";
-  iterations << "run_id,problem,optimizer,run,iteration,evaluations,best\n";
-  for (const auto& rec : records) {
-    const std::string key = rec.id() + "," + rec.problem_label + "," + rec.optimizer_label + "," +
-                            std::to_string(rec.run) + ",";
-    const ProblemFacts& f = facts.at(rec.problem_label);
-    for (std::size_t i = 0; i < rec.trace.evaluations.size(); ++i)
-      convergence << key << rec.trace.evaluations[i] << "," << number(rec.trace.best[i]) << ","
-                  << (f.f_opt ? number(*precision_of(rec.trace.best[i], f.f_opt)) : "NA") << "\n";
-    for (std::size_t i = 0; i < rec.trace.iteration_evaluations.size(); ++i)
-      iterations << key << rec.trace.iterations[i] << "," << rec.trace.iteration_evaluations[i]
-                 << "," << number(rec.trace.iteration_best[i]) << "\n";
-  }
-  return {convergence.str(), iterations.str()};
-}
-
 // hits.csv: first evaluation reaching each target (suite or data-derived).
 std::string hits_csv(const Results& r, const Cells& cells) {
   std::ostringstream hits;
@@ -443,11 +362,10 @@ std::string hits_csv(const Results& r, const Cells& cells) {
 }  // namespace
 
 std::size_t export_csv(const fs::path& dir, const LoadedResults& r) {
-  const Facts facts = facts_of(r.suite);
-  const auto [convergence, iterations] = trace_csvs(r.records, facts);
-  write_text(dir / "runs.csv", runs_csv(r.records, facts));
-  write_text(dir / "convergence.csv", convergence);
-  write_text(dir / "iterations.csv", iterations);
+  const ProblemFactsByLabel facts = problem_facts_of_suite(r.suite);
+  write_text(dir / "runs.csv", table_csv(runs_table(r.records, facts)));
+  write_text(dir / "convergence.csv", table_csv(convergence_table(r.records, facts)));
+  write_text(dir / "iterations.csv", table_csv(iterations_table(r.records)));
   write_text(dir / "hits.csv", hits_csv(r, cells_of(r)));
   return r.records.size();
 }
@@ -466,7 +384,7 @@ struct Member {
 
 // The problems with a known optimum (and runs), by dimension, in suite order.
 std::map<std::int64_t, std::vector<Member>> members_by_dimension(const Results& r, const Cells& cells,
-                                                                 const Facts& facts) {
+                                                                 const ProblemFactsByLabel& facts) {
   std::map<std::int64_t, std::vector<Member>> by_dimension;
   for (const auto& p : r.suite.at("problems")) {
     const std::string label = p.at("label");
@@ -712,7 +630,7 @@ json dimension_view(const Results& r, const Cells& cells, const std::vector<std:
 // with the virtual best of the compared optimisers, ERT per function with
 // bootstrapped 10-90 % ranges, and precision after fixed budgets.
 json aggregated_view(const Results& r, const Cells& cells, const std::vector<std::string>& optimizers,
-                     const Facts& facts) {
+                     const ProblemFactsByLabel& facts) {
   const auto by_dimension = members_by_dimension(r, cells, facts);
   if (by_dimension.empty()) return nullptr;
   const std::vector<double> table_precisions{1e1, 1e0, 1e-1, 1e-3, 1e-5, 1e-7};
@@ -993,7 +911,7 @@ json compute_report_stats(const LoadedResults& r) {
   const std::vector<std::string> optimizer_labels = labels_of(r.suite, "optimizers");
   json out = stats_header(r);
   ProblemCache cache;
-  const Facts facts = facts_of(r.suite);
+  const ProblemFactsByLabel facts = problem_facts_of_suite(r.suite);
   json problems = json::array();
   for (const auto& problem : r.suite.at("problems"))
     problems.push_back(problem_stats(r, cells, problem, facts.at(problem.at("label")), cache,

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "optbench/harness/results_table.hpp"
 #include "optbench/harness/run_record.hpp"
 
 namespace optbench {
@@ -32,23 +33,9 @@ struct LoadedResults {
 // Throws ConfigError when DIR has no suite.json or no complete record at all.
 LoadedResults load_results(const std::filesystem::path& dir);
 
-// What the problem (constructed once from its registry) says about itself:
-// its dimension, its known optimum f_opt (precision = f - f_opt) and, where
-// its options have them, `function` and `instance` (BBOB).
-struct ProblemFacts {
-  std::int64_t dimension = 0;
-  std::optional<double> f_opt;
-  std::optional<std::int64_t> function, instance;
-};
-ProblemFacts problem_facts(const std::string& name, const std::string& options_json);
-
 // Best-so-far value of a run after `evaluations` evaluations (from its
 // convergence trace, which keeps every improvement); nullopt before the first.
 std::optional<double> best_after(const RunRecord& record, std::int64_t evaluations);
-
-// Shortest decimal text that reads back to the same double (std::to_chars),
-// independent of the locale; "inf", "-inf", "nan" for non-finite values.
-std::string round_trip_number(double v);
 
 // DIR/runs.csv, DIR/convergence.csv, DIR/iterations.csv, DIR/hits.csv
 // (columns in harness/README.md). Returns the number of runs exported; failed

@@ -893,74 +893,63 @@ py::dict read_results(const std::string& dir) {
   // The CLI's reader and limits (core/json_input.hpp): a corrupt file is a
   // ConfigError naming it, not nlohmann's bare message.
   const std::string suite_field = "suite file '" + (path / "suite.json").string() + "'";
+  const auto suite = parse_json_text(suite_field, read_text_file(suite_field, path / "suite.json"));
   py::dict out;
-  out["suite"] =
-      from_json(parse_json_text(suite_field, read_text_file(suite_field, path / "suite.json")));
+  out["suite"] = from_json(suite);
+  const ProblemFactsByLabel facts = problem_facts_of_suite(suite);
+  const auto cell_object = [](const TableCell& c) -> py::object {
+    return std::visit(
+        [](const auto& v) -> py::object {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
+            return py::none();
+          else
+            return py::cast(v);
+        },
+        c);
+  };
+  // A column of integers or of numbers (missing: NaN) as a numpy array; text as a list.
+  const auto column_object = [&cell_object](const ResultsTable& t, std::size_t k) -> py::object {
+    bool integers = !t.rows.empty(), numbers = !t.rows.empty();
+    for (const auto& row : t.rows) {
+      integers = integers && std::holds_alternative<std::int64_t>(row[k]);
+      numbers = numbers && (std::holds_alternative<double>(row[k]) ||
+                            std::holds_alternative<std::monostate>(row[k]));
+    }
+    std::vector<std::int64_t> ints;
+    std::vector<double> reals;
+    py::list objects;
+    for (const auto& row : t.rows) {
+      if (integers)
+        ints.push_back(std::get<std::int64_t>(row[k]));
+      else if (numbers)
+        reals.push_back(std::holds_alternative<double>(row[k])
+                            ? std::get<double>(row[k])
+                            : std::numeric_limits<double>::quiet_NaN());
+      else
+        objects.append(cell_object(row[k]));
+    }
+    if (integers) return to_numpy(ints);
+    if (numbers) return to_numpy(reals);
+    return objects;
+  };
+  const auto columns_dict = [&column_object](const ResultsTable& t) {
+    py::dict d;
+    for (std::size_t k = 0; k < t.columns.size(); ++k) d[py::str(t.columns[k])] = column_object(t, k);
+    return d;
+  };
+  // The tables of harness/results_table.hpp, the CSV export's columns.
+  const ResultsTable runs_rows = runs_table(records, facts);
   py::list runs;
-  std::vector<std::string> c_id, c_problem, c_optimizer;
-  std::vector<std::int64_t> c_run, c_evaluation;
-  std::vector<double> c_best;
-  std::vector<std::string> i_id, i_problem, i_optimizer;
-  std::vector<std::int64_t> i_run, i_iteration, i_evaluations;
-  std::vector<double> i_best;
-  for (const auto& r : records) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
     py::dict row;
-    row["run_id"] = r.id();
-    row["problem"] = r.problem_label;
-    row["problem_name"] = r.problem_name;
-    row["optimizer"] = r.optimizer_label;
-    row["optimizer_name"] = r.optimizer_name;
-    row["run"] = r.run;
-    row["seed"] = r.seed;
-    row["best_value"] = r.result.best_value;
-    // The run file's result.f_opt and precision (None where the optimum is
-    // unknown, and in files written before the fields).
-    const auto precision = precision_of(r.result.best_value, r.f_opt);
-    row["f_opt"] = r.f_opt ? py::object(py::float_(*r.f_opt)) : py::object(py::none());
-    row["precision"] = precision ? py::object(py::float_(*precision)) : py::object(py::none());
-    row["evaluations"] = r.result.evaluations;
-    row["iterations"] = r.result.iterations;
-    row["stop_reason"] = to_string(r.result.stop_reason);
-    row["failed_evaluations"] = r.result.failed_evaluations;
-    row["wall_seconds"] = r.wall_seconds;
-    row["best_x"] = to_numpy(as_std_vector(r.result.best_x));
+    for (std::size_t k = 0; k < runs_rows.columns.size(); ++k)
+      row[py::str(runs_rows.columns[k])] = cell_object(runs_rows.rows[i][k]);
+    row["best_x"] = to_numpy(as_std_vector(records[i].result.best_x));
     runs.append(row);
-    for (std::size_t k = 0; k < r.trace.evaluations.size(); ++k) {
-      c_id.push_back(r.id());
-      c_problem.push_back(r.problem_label);
-      c_optimizer.push_back(r.optimizer_label);
-      c_run.push_back(r.run);
-      c_evaluation.push_back(r.trace.evaluations[k]);
-      c_best.push_back(r.trace.best[k]);
-    }
-    for (std::size_t k = 0; k < r.trace.iteration_evaluations.size(); ++k) {
-      i_id.push_back(r.id());
-      i_problem.push_back(r.problem_label);
-      i_optimizer.push_back(r.optimizer_label);
-      i_run.push_back(r.run);
-      i_iteration.push_back(r.trace.iterations[k]);
-      i_evaluations.push_back(r.trace.iteration_evaluations[k]);
-      i_best.push_back(r.trace.iteration_best[k]);
-    }
   }
   out["runs"] = runs;
-  py::dict convergence;
-  convergence["run_id"] = c_id;
-  convergence["problem"] = c_problem;
-  convergence["optimizer"] = c_optimizer;
-  convergence["run"] = to_numpy(c_run);
-  convergence["evaluation"] = to_numpy(c_evaluation);
-  convergence["best"] = to_numpy(c_best);
-  out["convergence"] = convergence;
-  py::dict iterations;
-  iterations["run_id"] = i_id;
-  iterations["problem"] = i_problem;
-  iterations["optimizer"] = i_optimizer;
-  iterations["run"] = to_numpy(i_run);
-  iterations["iteration"] = to_numpy(i_iteration);
-  iterations["evaluations"] = to_numpy(i_evaluations);
-  iterations["best"] = to_numpy(i_best);
-  out["iterations"] = iterations;
+  out["convergence"] = columns_dict(convergence_table(records, facts));
+  out["iterations"] = columns_dict(iterations_table(records));
   out["skipped"] = skipped;
   py::list failed_runs;
   for (const auto& f : failed) {

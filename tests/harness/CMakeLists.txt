@@ -1,6 +1,6 @@
 optbench_test(harness_tests LINK optbench_harness
   SOURCES stats_test.cpp suite_test.cpp runner_test.cpp failed_run_test.cpp
-  distributed_test.cpp report_test.cpp export_test.cpp)
+  distributed_test.cpp report_test.cpp export_test.cpp results_table_test.cpp)
 # The progress ETA's weighting (harness/eta.hpp), a pure function: on its own.
 optbench_test(eta_tests LINK optbench_harness SOURCES eta_test.cpp)
 
