@@ -16,6 +16,12 @@ add_library(optbench_harness STATIC
   runner.cpp
   stats.cpp
   results_table.cpp
+  report_common.cpp
+  report_load.cpp
+  report_tables.cpp
+  report_aggregate.cpp
+  report_stats.cpp
+  report_markdown.cpp
   report.cpp
   controller_report.cpp
   export_ioh.cpp
