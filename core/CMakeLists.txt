@@ -1,7 +1,7 @@
 # Layer 1: the contracts. Depends on Eigen, oneTBB (evaluator only) and
 # nlohmann_json (parameters only, forward-declared in headers).
 add_library(optbench_core STATIC problem.cpp parameters.cpp evaluator.cpp optimizer.cpp
-  ask_tell.cpp json_input.cpp file_io.cpp)
+  ask_tell.cpp json_input.cpp file_io.cpp number_text.cpp)
 add_library(optbench::core ALIAS optbench_core)
 target_include_directories(optbench_core PUBLIC
   $<BUILD_INTERFACE:${OPTBENCH_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:include>)

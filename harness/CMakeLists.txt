@@ -23,7 +23,6 @@ add_library(optbench_harness STATIC
   report_stats.cpp
   report_markdown.cpp
   report.cpp
-  controller_report.cpp
   export_ioh.cpp
   export_coco.cpp
   plugin.cpp
@@ -70,8 +69,7 @@ if(NOT OPTBENCH_MPI STREQUAL OFF)
   endif()
 endif()
 # The commit read at build time (regenerated on every commit: a small
-# translation unit of its own). controller_report.cpp, in the batch, takes its
-# eigenvalues from the control library (Eigen's EigenSolver compiled once there).
+# translation unit of its own).
 set_source_files_properties(${OPTBENCH_VERSION_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # GCC's -Wsubobject-linkage fires when a class with linkage has a member of
 # an anonymous-namespace type and is defined in a file other than the main

@@ -6,12 +6,13 @@
 #include <algorithm>
 #include <cerrno>
 
-#include "optbench/harness/controller_report.hpp"
 #include "optbench/harness/report_common.hpp"
+#include "optbench/problems/report_sections.hpp"
 
 // `optbench report`: the composition of the report's sections (report_load,
-// report_tables, report_stats with report_aggregate, report_markdown) and
-// the figures drawn by the plot script.
+// report_tables, report_stats with report_aggregate, report_markdown), the
+// sections of problem families (problems/report_sections.hpp) and the figures
+// drawn by the plot script.
 namespace optbench {
 
 namespace report_detail {
@@ -46,26 +47,19 @@ void remove_old_figures(const fs::path& figures) {
   }
 }
 
-// DIR/step_responses.csv: the simulated step responses of every best design
-// that is a controller (removed when there is none, so none is stale).
-void write_step_responses(const fs::path& dir, const json& s) {
-  std::string csv = "problem,optimizer,experiment,output,time,value\n";
-  bool any = false;
-  for (const auto& p : s["problems"])
-    for (const auto& o : p["optimizers"]) {
-      const json& best = o["best_design"];
-      if (!best.contains("description") || !best.contains("controller")) continue;
-      const json* block = controller_block(best["description"]);
-      if (!block) continue;
-      append_step_csv(csv, p["label"], o["label"],
-                      step_responses(*block, best["controller"]["response_samples"].get<int>()));
-      any = true;
-    }
-  const fs::path path = dir / "step_responses.csv";
-  if (any)
-    write_text(path, csv);
-  else if (fs::exists(path))
-    fs::remove(path);
+// The data files of the report's sections (problems/report_sections.hpp),
+// which the figures draw on; a section with nothing to say removes its file,
+// so none is stale.
+void write_section_data(const fs::path& dir, const json& s) {
+  for (const ReportSection& section : report_sections()) {
+    if (section.data_file.empty()) continue;
+    const fs::path path = dir / section.data_file;
+    const std::string content = section.data(s);
+    if (!content.empty())
+      write_text(path, content);
+    else if (fs::exists(path))
+      fs::remove(path);
+  }
 }
 
 // What to tell the user when the plot script exits with `status`.
@@ -122,7 +116,7 @@ ReportOutcome write_report(const std::filesystem::path& dir, const ReportOptions
   export_csv(dir, results);
   const json s = compute_report_stats(results);
   write_text(dir / "stats.json", s.dump(2) + "\n");
-  write_step_responses(dir, s);
+  write_section_data(dir, s);
   ReportOutcome outcome;
   outcome.markdown = dir / "report.md";
   outcome.ignored = results.ignored;

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "optbench/harness/controller_report.hpp"
 #include "optbench/harness/report_common.hpp"
+#include "optbench/problems/report_sections.hpp"
 
 namespace optbench::report_detail {
 
@@ -318,8 +318,8 @@ std::string markdown(const json& s, const ReportOutcome& outcome) {
   header_markdown(md, s);
   optimizers_markdown(md, s);
   best_design_markdown(md, s);
-  md << best_controller_markdown(s, outcome.figures ? outcome.figure_files
-                                                    : std::vector<std::string>{});
+  for (const ReportSection& section : report_sections())
+    md << section.markdown(s, outcome.figures ? outcome.figure_files : std::vector<std::string>{});
   if (!s["aggregated"].is_null()) md << aggregated_markdown(s["aggregated"], outcome);
   final_values_markdown(md, s);
   friedman_markdown(md, s);

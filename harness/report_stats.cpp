@@ -10,10 +10,10 @@
 #include <fstream>
 #include <thread>
 
-#include "optbench/harness/controller_report.hpp"
 #include "optbench/harness/report_common.hpp"
 #include "optbench/harness/stats.hpp"
 #include "optbench/harness/version.hpp"
+#include "optbench/problems/report_sections.hpp"
 
 namespace optbench {
 
@@ -132,8 +132,10 @@ json best_design_of(const RunRecord& best, const PenaltyScan& scan, std::size_t 
   if (!scan.describes) return best_design;
   const json& description = scan.outcomes.at(best_index).description;
   best_design["description"] = description;
-  if (const json* block = controller_block(description))
-    best_design["controller"] = controller_summary(*block);
+  for (const ReportSection& section : report_sections()) {
+    json summary = section.best_design_summary(description);
+    if (!summary.is_null()) best_design[section.name] = std::move(summary);
+  }
   return best_design;
 }
 

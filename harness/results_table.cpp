@@ -1,7 +1,5 @@
 #include "optbench/harness/results_table.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <sstream>
 
 #include "optbench/problems/registry.hpp"
@@ -29,14 +27,6 @@ std::vector<TableCell> run_key(const RunRecord& rec) {
 }
 
 }  // namespace
-
-std::string round_trip_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char text[64];
-  const auto result = std::to_chars(text, text + sizeof text, v);
-  return std::string(text, result.ptr);
-}
 
 ProblemFacts problem_facts(const std::string& name, const std::string& options_json) {
   ProblemFacts f;

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "optbench/core/number_text.hpp"
 #include "optbench/harness/run_record.hpp"
 
 namespace optbench {
@@ -28,10 +29,6 @@ ProblemFacts problem_facts(const std::string& name, const std::string& options_j
 // problem_facts of every problem of a suite (its "problems" array), by label.
 using ProblemFactsByLabel = std::map<std::string, ProblemFacts>;
 ProblemFactsByLabel problem_facts_of_suite(const nlohmann::json& suite);
-
-// Shortest decimal text that reads back to the same double (std::to_chars),
-// independent of the locale; "inf", "-inf", "nan" for non-finite values.
-std::string round_trip_number(double v);
 
 // One cell: missing (NA), text, a signed or unsigned integer (seeds are
 // unsigned 64-bit) or a number.

@@ -18,13 +18,22 @@ target_link_libraries(optbench_bbob PUBLIC optbench_core PRIVATE $<BUILD_INTERFA
 add_subdirectory(lqi)
 add_subdirectory(command)
 
-# Every problem family, registered by name (registry.cpp, one line each).
-add_library(optbench_problems STATIC registry.cpp)
+# The control problems' report section (helicopter, lqi-tuning): step
+# responses and metrics of the best controllers; core/ and control/ only.
+add_library(optbench_control_report STATIC control_report/controller_report.cpp
+  control_report/section.cpp)
+target_link_libraries(optbench_control_report PUBLIC optbench_core optbench_control
+  PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
+
+# Every problem family, registered by name (registry.cpp, one line each), and
+# the report sections they contribute (report_sections.cpp).
+add_library(optbench_problems STATIC registry.cpp report_sections.cpp)
 add_library(optbench::problems ALIAS optbench_problems)
 target_link_libraries(optbench_problems PUBLIC optbench_classic optbench_heli_model optbench_sysid
-  optbench_helicopter optbench_lqi optbench_command optbench_bbob PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
+  optbench_helicopter optbench_lqi optbench_command optbench_bbob optbench_control_report PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
 set(OPTBENCH_PROBLEM_LIBRARIES optbench_classic optbench_heli_model optbench_helicopter
-  optbench_sysid optbench_lqi optbench_command optbench_bbob optbench_problems PARENT_SCOPE)
+  optbench_sysid optbench_lqi optbench_command optbench_bbob optbench_control_report
+  optbench_problems PARENT_SCOPE)
 
 # The translation units that instantiate the fixed-size kernels of
 # control/detail/kernels.hpp (the helicopter fitness) or Eigen's dynamic-size

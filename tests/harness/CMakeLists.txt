@@ -41,3 +41,7 @@ optbench_test(harness_record_tests LINK optbench_harness
   report_penalty_test.cpp report_controller_test.cpp unregistered_reader_test.cpp)
 add_dependencies(harness_record_tests optbench)
 target_compile_definitions(harness_record_tests PRIVATE OPTBENCH_BIN="$<TARGET_FILE:optbench>")
+
+# Report sections registered from outside the harness (a section of its own
+# is registered, so an executable of its own).
+optbench_test(report_section_tests LINK optbench_harness SOURCES report_sections_test.cpp)

@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/control.hpp"
-#include "optbench/harness/controller_report.hpp"
 #include "optbench/harness/report.hpp"
 #include "optbench/harness/run_record.hpp"
 #include "optbench/harness/runner.hpp"
 #include "optbench/harness/suite.hpp"
+#include "optbench/problems/control_report/controller_report.hpp"
 #include "tests/support/quiet_suite.hpp"
 #include "tests/support/text_file.hpp"
 

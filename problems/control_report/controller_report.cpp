@@ -1,4 +1,4 @@
-#include "optbench/harness/controller_report.hpp"
+#include "optbench/problems/control_report/controller_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include "optbench/control/control.hpp"
 #include "optbench/control/controller_json.hpp"
-#include "optbench/harness/report.hpp"
+#include "optbench/core/number_text.hpp"
 
 namespace optbench {
 

@@ -1,0 +1,40 @@
+#include "optbench/problems/report_sections.hpp"
+
+#include <algorithm>
+
+#include "optbench/core/errors.hpp"
+#include "optbench/problems/control_report/section.hpp"
+
+namespace optbench {
+namespace {
+
+void check(const std::vector<ReportSection>& sections, const ReportSection& s) {
+  if (s.name.empty()) throw ConfigError("report section: the name is empty");
+  if (std::any_of(sections.begin(), sections.end(),
+                  [&](const ReportSection& other) { return other.name == s.name; }))
+    throw ConfigError("report section '" + s.name + "' is already registered");
+  if (!s.best_design_summary || !s.markdown || (!s.data_file.empty() && !s.data))
+    throw ConfigError("report section '" + s.name +
+                      "': best_design_summary, markdown and (with a data_file) data are required");
+}
+
+std::vector<ReportSection>& sections() {
+  static std::vector<ReportSection> s = [] {
+    std::vector<ReportSection> built_in;
+    // One line per family that contributes a section:
+    built_in.push_back(control_report::controller_section());
+    return built_in;
+  }();
+  return s;
+}
+
+}  // namespace
+
+const std::vector<ReportSection>& report_sections() { return sections(); }
+
+void register_report_section(ReportSection section) {
+  check(sections(), section);
+  sections().push_back(std::move(section));
+}
+
+}  // namespace optbench
