@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "optbench/core/errors.hpp"
+#include "optbench/core/json_input.hpp"
 #include "optbench/harness/job_list.hpp"
 #include "optbench/harness/report_common.hpp"
 #include "optbench/harness/suite.hpp"
@@ -14,19 +15,6 @@ namespace optbench {
 
 namespace report_detail {
 namespace {
-
-json read_json_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("'" + path.string() + "' cannot be opened");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  try {
-    return json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
-    throw ConfigError("'" + path.string() + "' is not valid JSON: " + e.what());
-  }
-}
-
 
 // The expected run files of `suite` (one per job) sorted into r.records,
 // r.failed, r.missing and r.ignored; their paths go to `expected_paths`.
@@ -105,7 +93,8 @@ LoadedResults load_results(const std::filesystem::path& dir) {
     throw ConfigError("'" + dir.string() +
                       "' is not a results directory (no suite.json); run `optbench run SUITE "
                       "--out DIR` first");
-  r.suite = read_json_file(suite_path);
+  const std::string field = "suite file '" + suite_path.string() + "'";
+  r.suite = parse_json_text(field, read_text_file(field, suite_path));
   const Suite suite = parse_suite(r.suite, dir, SuiteUse::results);
   std::set<fs::path> expected_paths;
   load_expected_runs(dir, suite, r, expected_paths);

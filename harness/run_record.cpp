@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/core/problem.hpp"
+#include "optbench/core/json_input.hpp"
 #include "optbench/harness/atomic_file.hpp"
 
 namespace optbench {
@@ -219,10 +220,13 @@ std::optional<RunRecord> read_run_record(const std::filesystem::path& path,
     if (why_not) *why_not = "absent";
     return std::nullopt;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  in.close();
+  // The limits of every outside JSON (core/json_input.hpp): nesting depth,
+  // duplicate keys and 16 MiB, far above a run file's size (the largest of
+  // suites/bbob-quick.json is 23 KiB; the per-iteration trace is bounded).
   try {
-    return run_record_from_json(json::parse(buffer.str()));
+    const std::string field = "run file";
+    return run_record_from_json(parse_json_text(field, read_text_file(field, path)));
   } catch (const std::exception& e) {
     if (why_not) *why_not = e.what();
     return std::nullopt;

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "optbench/core/errors.hpp"
 #include "optbench/harness/report.hpp"
 #include "optbench/harness/run_record.hpp"
 #include "optbench/harness/runner.hpp"
@@ -52,6 +53,25 @@ fs::path run_small_suite(const std::string& name, int runs = 2) {
     "optimizers": [{"label": "de", "name": "de"}, {"label": "pso", "name": "pso"}]
   })"));
   return testing::run_quiet_suite(suite, dir);
+}
+
+// suite.json is read within the limits of every outside JSON
+// (core/json_input.hpp): a repeated key is an error naming the file and the
+// key, never "last key wins".
+TEST(ReportLoad, ASuiteFileWithARepeatedKeyIsAnErrorNamingIt) {
+  const fs::path dir = run_small_suite("suite_limits", 1);
+  const std::string text = read_text(dir / "suite.json");
+  ASSERT_EQ(text.front(), '{');
+  std::ofstream(dir / "suite.json") << "{\"name\": \"other\", " << text.substr(1);
+  try {
+    load_results(dir);
+    FAIL() << "a suite.json with a repeated key was read";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("suite file '" + (dir / "suite.json").string() + "'"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("duplicate key 'name'"), std::string::npos) << message;
+  }
 }
 
 TEST(ReportLoad, ReadsExactlyTheExpectedFilesAndNamesTheOthers) {

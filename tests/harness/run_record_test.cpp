@@ -7,6 +7,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -131,6 +133,35 @@ TEST(RunRecord, FilesWithoutFailureCountsOrTargetStillRead) {
   EXPECT_EQ(back.result.failed_evaluations, 7);
   EXPECT_EQ(back.result.failure_counts.total(), 0);  // unknown breakdown: zeros
   EXPECT_EQ(back.trace.iterations, (std::vector<std::int64_t>{1, 2}));
+}
+
+// A run file is read within the limits of every outside JSON
+// (core/json_input.hpp): a repeated key is refused, never "last key wins".
+TEST(RunRecord, FilesWithARepeatedKeyOrTooDeepAreNotRead) {
+  const fs::path dir = fs::temp_directory_path() / "optbench_run_record_limits";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path path = dir / "run-0002.json";
+  write_run_record(path, sample_record());
+  std::string why;
+  ASSERT_TRUE(read_run_record(path, &why)) << why;
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_EQ(text.front(), '{');
+  std::ofstream(path) << "{\"seed\": 78, " << text.substr(1);
+  EXPECT_FALSE(read_run_record(path, &why));
+  EXPECT_NE(why.find("duplicate key 'seed'"), std::string::npos) << why;
+  EXPECT_NE(why.find("run file"), std::string::npos) << why;
+  std::ofstream(path) << std::string(200, '[') << std::string(200, ']');
+  EXPECT_FALSE(read_run_record(path, &why));
+  EXPECT_NE(why.find("nested deeper"), std::string::npos) << why;
+  fs::remove(path);
+  EXPECT_FALSE(read_run_record(path, &why));
+  EXPECT_EQ(why, "absent");
+  fs::remove_all(dir);
 }
 
 TEST(RunRecord, InconsistentOrUnknownResultFieldsAreRejected) {
