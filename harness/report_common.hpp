@@ -3,7 +3,8 @@
 // report_aggregate, report_stats, report_markdown, report.cpp): number
 // formats, the records grouped by (problem, optimiser), targets, problems
 // constructed once and the description of a run's best point. Internal to
-// the harness: not installed with the public headers' promise of stability.
+// the harness (installed with the other headers, but not an interface for
+// users: namespace report_detail).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -25,7 +26,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 // Significance level of the verdicts in the report (Holm-adjusted p).
-constexpr double alpha = 0.05;
+inline constexpr double alpha = 0.05;
 
 std::string number(double v);  // round_trip_number
 // 4 significant digits for the Markdown; "∞", "undefined" (null, NaN).
