@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/cli/commands.hpp"
+#include "optbench/control/controller_writers.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/core/file_io.hpp"
 #include "optbench/harness/json_io.hpp"
 #include "optbench/harness/version.hpp"
-#include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/registry.hpp"
 
 namespace optbench::cli {
@@ -48,9 +48,9 @@ void export_controller(const std::string& problem, const nlohmann::json& details
   if (ends_with(".json"))
     text = controller.dump(2) + "\n";
   else if (ends_with(".m"))
-    text = heli::controller_to_matlab(controller);
+    text = control::controller_to_matlab(controller);
   else if (ends_with(".py"))
-    text = heli::controller_to_python(controller);
+    text = control::controller_to_python(controller);
   else
     throw ConfigError("--export = '" + path + "': the file name must end in .json, .m or .py");
   write_file_atomically(path, text);

@@ -1,8 +1,9 @@
 # Layer 2: numerics. The control toolkit: Riccati, LQR/LQI, Kalman, ZOH,
 # singular values and the fixed-size kernels. Knows Eigen, core/errors and
-# nlohmann-json (controller_json: the controller block's JSON form) only.
+# nlohmann-json (controller_json, controller_writers: the controller block's
+# JSON, MATLAB and Python forms) only.
 add_library(optbench_control STATIC control.cpp margins.cpp step_info.cpp controller_json.cpp
-  dispatch.cpp)
+  controller_writers.cpp dispatch.cpp)
 add_library(optbench::control ALIAS optbench_control)
 target_link_libraries(optbench_control PUBLIC optbench_core PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
 # The dynamic-size instantiations of the kernels (detail/kernels.hpp): a
@@ -19,6 +20,10 @@ set_source_files_properties(control.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
 # the top-level CMakeLists.txt).
 set_source_files_properties(controller_json.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   SKIP_UNITY_BUILD_INCLUSION ON)
+# The MATLAB/Python writers: outside the unity batch, so the batch of
+# margins.cpp and step_info.cpp (and with it GCC's inlining and fused
+# multiply-adds there, hence the margins' last bits) is what it is without them.
+set_source_files_properties(controller_writers.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The run-time dispatched kernels (detail/dispatch.hpp): target-attributed
 # intrinsics only, no Eigen, so outside the unity batch and the precompiled
 # header.

@@ -25,10 +25,8 @@
 //     in MATLAB's `lqi` integrator sign (K_i_matlab, K_matlab, F_matlab);
 //   - "conventions": the integrator sign, the margin recipe, what null means
 //     (control/controller_json.hpp).
-// Writers turn the object into a MATLAB/Octave script or a Python snippet
-// with the same content: every matrix, weights, step_info, margins and
-// conventions (numbers with 17 significant digits, so the round trip is
-// exact; JSON null is [] in MATLAB, None in Python).
+// control/controller_writers.hpp turns the object into a MATLAB/Octave script
+// or a Python snippet with the same content.
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
@@ -60,14 +58,5 @@ struct ScalarMargins {
 ScalarMargins scalar_margins(const control::Matrix& a, const control::Matrix& b,
                              const control::Matrix& c, double lo = -4, double hi = 5,
                              int points = 3000);
-
-// The export as a MATLAB/Octave script (struct ctrl: ctrl.K_x, ...,
-// ctrl.weights, ctrl.step_info(k), ctrl.margins(k), ctrl.conventions, and
-// ctrl.sys = ss() of the closed loop when the control package/toolbox is
-// present; Octave's is loaded with `pkg load control`) or a Python snippet
-// (numpy arrays in the dict ctrl; weights, step_info, margins, conventions,
-// meta as Python values; python-control StateSpace sys_cl when importable).
-std::string controller_to_matlab(const nlohmann::json& controller);
-std::string controller_to_python(const nlohmann::json& controller);
 
 }  // namespace optbench::heli

@@ -1,6 +1,6 @@
 #pragma once
 // The exported controller scripts read back into the JSON block they were
-// written from (problems/helicopter/controller_export.hpp), so a test can
+// written from (control/controller_writers.hpp), so a test can
 // compare every format with the JSON: `matlab_export_content` parses the
 // MATLAB/Octave text (Octave itself is not needed), `python_export_content`
 // runs the Python snippet with a python3 that has numpy and prints what it

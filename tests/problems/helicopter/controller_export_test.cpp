@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/controller_json.hpp"
+#include "optbench/control/controller_writers.hpp"
 #include "optbench/control/margins.hpp"
 #include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/helicopter/problem.hpp"
@@ -23,6 +24,8 @@ using namespace optbench;
 using namespace optbench::heli;
 using nlohmann::json;
 
+using control::controller_to_matlab;
+using control::controller_to_python;
 using control::named_matrix_values;
 
 // F of spec section 5 from a discrete loop: outputs rows 0..2 positions, 3..6 inputs.

@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/controller_json.hpp"
+#include "optbench/control/controller_writers.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/control/margins.hpp"
-#include "optbench/problems/helicopter/controller_export.hpp"
 #include "optbench/problems/lqi/lqi_problem.hpp"
 #include "optbench/problems/registry.hpp"
 #include "tests/support/checked_run.hpp"
@@ -437,10 +437,10 @@ TEST(LqiExport, EveryFormatCarriesStepMetricsMarginsAndThePlantInputMatrix) {
       control::named_matrix_values(m.at("C_cl")).bottomRows(plant.m()));
   EXPECT_NEAR(again[0].phase_margin_deg, c.at("margins")[0].at("phase_margin_deg").get<double>(),
               1e-9);
-  EXPECT_EQ(optbench::testing::matlab_export_content(heli::controller_to_matlab(c)), c);
+  EXPECT_EQ(optbench::testing::matlab_export_content(control::controller_to_matlab(c)), c);
   const std::string python = optbench::testing::python_with_numpy();
   if (python.empty()) GTEST_SKIP() << "no python3 with numpy";
-  EXPECT_EQ(optbench::testing::python_export_content(python, heli::controller_to_python(c),
+  EXPECT_EQ(optbench::testing::python_export_content(python, control::controller_to_python(c),
                                                      "optbench_lqi_export"),
             c);
 }
