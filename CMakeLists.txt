@@ -52,7 +52,7 @@ endif()
 # optbench executable 13): the larger batches compile in less time in all
 # than batches of 8, most where each file instantiates the same templates
 # (CLI11 in the commands, nlohmann/json in the harness). The translation units
-# that instantiate the numerical kernels of control/detail/kernels.hpp stay
+# that instantiate the numerical kernels of control/kernels.hpp stay
 # on their own (SKIP_UNITY_BUILD_INCLUSION where they are listed): they are
 # the longest compiles, so alone they spread over the cores, and their code
 # is generated exactly as without unity. OPTBENCH_UNITY=OFF for one

@@ -21,7 +21,7 @@ install(TARGETS optbench optbench-ma2017 RUNTIME DESTINATION ${CMAKE_INSTALL_BIN
 install(EXPORT optbenchTargets NAMESPACE optbench:: FILE optbenchTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/optbench)
 
-# Headers, and the kernel bodies they include (*.inc: control/detail/small_gemm_avx512.inc).
+# Headers, and the kernel bodies they include (*.inc: control/small_gemm_avx512.inc).
 foreach(module core control optimizers problems harness cli)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/optbench/${module}
     FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inc")

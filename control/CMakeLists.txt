@@ -6,7 +6,7 @@ add_library(optbench_control STATIC control.cpp margins.cpp step_info.cpp contro
   controller_writers.cpp dispatch.cpp)
 add_library(optbench::control ALIAS optbench_control)
 target_link_libraries(optbench_control PUBLIC optbench_core PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
-# The dynamic-size instantiations of the kernels (detail/kernels.hpp): a
+# The dynamic-size instantiations of the kernels (kernels.hpp): a
 # translation unit of its own, compiled beside the unity batch of the rest.
 # Split into four files by kernel (Riccati, Lyapunov, expm, eigenvalues and
 # singular values) the four took about a quarter more compile time in all than
@@ -24,7 +24,7 @@ set_source_files_properties(controller_json.cpp PROPERTIES SKIP_PRECOMPILE_HEADE
 # margins.cpp and step_info.cpp (and with it GCC's inlining and fused
 # multiply-adds there, hence the margins' last bits) is what it is without them.
 set_source_files_properties(controller_writers.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-# The run-time dispatched kernels (detail/dispatch.hpp): target-attributed
+# The run-time dispatched kernels (dispatch.hpp): target-attributed
 # intrinsics only, no Eigen, so outside the unity batch and the precompiled
 # header.
 set_source_files_properties(dispatch.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON

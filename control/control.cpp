@@ -7,7 +7,7 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/kernels.hpp"
 #include "optbench/control/margins.hpp"
 
 namespace optbench::control {
@@ -15,17 +15,17 @@ namespace optbench::control {
 namespace {
 constexpr int Dyn = Eigen::Dynamic;
 
-RiccatiFailure failure_of(detail::CareStatus status) {
+RiccatiFailure failure_of(kernels::CareStatus status) {
   switch (status) {
-    case detail::CareStatus::weight_not_positive_definite:
+    case kernels::CareStatus::weight_not_positive_definite:
       return RiccatiFailure::weight_not_positive_definite;
-    case detail::CareStatus::singular_iterate: return RiccatiFailure::singular_iterate;
-    case detail::CareStatus::not_converged: return RiccatiFailure::not_converged;
-    case detail::CareStatus::ill_conditioned_subspace:
+    case kernels::CareStatus::singular_iterate: return RiccatiFailure::singular_iterate;
+    case kernels::CareStatus::not_converged: return RiccatiFailure::not_converged;
+    case kernels::CareStatus::ill_conditioned_subspace:
       return RiccatiFailure::ill_conditioned_subspace;
-    case detail::CareStatus::non_finite: return RiccatiFailure::non_finite;
-    case detail::CareStatus::not_stabilising:
-    case detail::CareStatus::ok: break;
+    case kernels::CareStatus::non_finite: return RiccatiFailure::non_finite;
+    case kernels::CareStatus::not_stabilising:
+    case kernels::CareStatus::ok: break;
   }
   return RiccatiFailure::not_stabilising;
 }
@@ -100,7 +100,7 @@ std::string to_string(RiccatiFailure failure) {
   return "unknown";
 }
 
-namespace detail {
+namespace kernels {
 bool newton_kleinman_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                           const Eigen::MatrixXd& q, Eigen::MatrixXd& p) {
   const Matrix closed = a - g * p;
@@ -112,37 +112,37 @@ bool newton_kleinman_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
   }
   return p.allFinite();
 }
-}  // namespace detail
+}  // namespace kernels
 
 double care_relative_residual(const Matrix& a, const Matrix& b, const Matrix& q, const Matrix& r,
                               const Matrix& p) {
   require_shapes(a, b, q, r);
   const Matrix g = b * r.llt().solve(b.transpose());
-  return detail::care_relative_residual<Dyn>(a, g, q, p);
+  return kernels::care_relative_residual<Dyn>(a, g, q, p);
 }
 
 CareSolution solve_care(const Matrix& a, const Matrix& b, const Matrix& q, const Matrix& r) {
   require_shapes(a, b, q, r);
   CareSolution out;
   Matrix g;
-  const auto status = detail::care_sign_function<Dyn, Dyn>(a, b, q, r, out.P, g,
+  const auto status = kernels::care_sign_function<Dyn, Dyn>(a, b, q, r, out.P, g,
                                                            out.sign_iterations);
-  if (status != detail::CareStatus::ok)
+  if (status != kernels::CareStatus::ok)
     throw RiccatiError(failure_of(status), "Riccati equation: " + to_string(failure_of(status)));
-  out.relative_residual = detail::care_relative_residual<Dyn>(a, g, q, out.P);
+  out.relative_residual = kernels::care_relative_residual<Dyn>(a, g, q, out.P);
   // Newton-Kleinman converges quadratically from a stabilising start, so one
   // or two steps bring a sign-function solution spoilt by rounding in an
   // ill-conditioned Hamiltonian back to the rounding level of the equation.
   while (out.relative_residual > care_refine_above && out.refinement_steps < 3) {
     Matrix candidate = out.P;
-    if (!detail::newton_kleinman_step(a, g, q, candidate)) break;
-    const double residual = detail::care_relative_residual<Dyn>(a, g, q, candidate);
+    if (!kernels::newton_kleinman_step(a, g, q, candidate)) break;
+    const double residual = kernels::care_relative_residual<Dyn>(a, g, q, candidate);
     ++out.refinement_steps;
     if (!(residual < out.relative_residual)) break;
     out.P = 0.5 * (candidate + candidate.transpose());
     out.relative_residual = residual;
   }
-  out.closed_loop_max_real = detail::max_real_eigenvalue<Dyn>(Matrix(a - g * out.P));
+  out.closed_loop_max_real = kernels::max_real_eigenvalue<Dyn>(Matrix(a - g * out.P));
   if (!(out.closed_loop_max_real < 0.0))
     throw RiccatiError(RiccatiFailure::not_stabilising,
                        "Riccati equation: solution is not stabilising (max Re eig(A - G P) = " +
@@ -236,7 +236,7 @@ Estimator kalman_gain(const Matrix& a, const Matrix& c, const Matrix& g, const M
 
 Matrix expm(const Matrix& a) {
   if (a.rows() != a.cols()) throw ConfigError("expm: matrix must be square");
-  return detail::expm<Dyn>(a);
+  return kernels::expm<Dyn>(a);
 }
 
 DiscreteSystem c2d_zoh(const Matrix& a, const Matrix& b, double dt) {
@@ -262,7 +262,7 @@ DiscreteSystem c2d_zoh(const Matrix& a, const Matrix& b, double dt) {
   Matrix block = Matrix::Zero(n + m, n + m);
   block.topLeftCorner(n, n) = a * dt;
   block.topRightCorner(n, m) = b * dt;
-  const Matrix e = detail::expm<Dyn>(block);
+  const Matrix e = kernels::expm<Dyn>(block);
   // Finite input can still overflow (e.g. A dt with an eigenvalue above ~709).
   if (!e.allFinite())
     throw NumericalError("c2d_zoh: exp([A B; 0 0] dt) overflowed (dt = " + std::to_string(dt) +

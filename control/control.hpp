@@ -3,7 +3,7 @@
 // algebraic Riccati equation, LQR / LQI design, the dual Kalman gain, exact
 // zero-order-hold discretisation, eigenvalue stability checks and singular
 // values of a transfer matrix over a frequency grid. Methods and sources are
-// in README.md and at each definition (control.cpp, detail/kernels.hpp).
+// in README.md and at each definition (control.cpp, kernels.hpp).
 #include <complex>
 #include <string>
 

@@ -1,8 +1,8 @@
-// The run-time dispatched kernels of detail/dispatch.hpp: AVX-512F and
+// The run-time dispatched kernels of dispatch.hpp: AVX-512F and
 // AVX2 + FMA versions compiled with target attributes, whatever the build's
 // instruction-set level, in an anonymous namespace (internal linkage), and
 // only intrinsics and scalar arithmetic inside them (the header says why).
-#include "optbench/control/detail/dispatch.hpp"
+#include "optbench/control/dispatch.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define OPTBENCH_DISPATCH_X86 1
@@ -11,7 +11,7 @@
 #define OPTBENCH_DISPATCH_X86 0
 #endif
 
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 
 #if OPTBENCH_DISPATCH_X86
 namespace {
@@ -22,7 +22,7 @@ namespace {
 // The AVX-512 builds' inline kernel, the same source (small_gemm_avx512.inc).
 namespace dispatched_avx512 {
 #define OPTBENCH_KERNEL_TARGET OPTBENCH_AVX512
-#include "optbench/control/detail/small_gemm_avx512.inc"
+#include "optbench/control/small_gemm_avx512.inc"
 #undef OPTBENCH_KERNEL_TARGET
 }  // namespace dispatched_avx512
 
@@ -383,4 +383,4 @@ const char* kernel_set_name(KernelSet set) {
   return "portable";
 }
 
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels

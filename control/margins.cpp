@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "optbench/control/detail/crossings.hpp"
+#include "optbench/control/crossings.hpp"
 
 namespace optbench::control {
 
@@ -116,7 +116,7 @@ LoopMargins margins_of(const std::vector<double>& grid, const std::vector<cd>& s
   const auto loop = [&](double x) { return 1.0 / sens(x) - 1.0; };
   std::vector<cd> l(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) l[k] = 1.0 / s[k] - 1.0;
-  detail::classical_margins(
+  kernels::classical_margins(
       grid, l, loop, [](auto&& g, double lo, double hi) { return illinois(g, lo, hi); }, m);
   // Disk margin: the peak of |S - 1/2| over the grid (refined) and w -> inf.
   std::vector<double> d(s.size());

@@ -27,7 +27,7 @@ set(OPTBENCH_PROBLEM_LIBRARIES optbench_classic optbench_heli_model optbench_hel
   optbench_sysid optbench_lqi optbench_command optbench_bbob optbench_problems PARENT_SCOPE)
 
 # The translation units that instantiate the fixed-size kernels of
-# control/detail/kernels.hpp (the helicopter fitness) or Eigen's dynamic-size
+# control/kernels.hpp (the helicopter fitness) or Eigen's dynamic-size
 # eigenvalue solvers: one translation unit each, outside the unity batches.
 set_source_files_properties(helicopter/design.cpp helicopter/simulation_kernel.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optbench/control/controller_json.hpp"
-#include "optbench/control/detail/crossings.hpp"
+#include "optbench/control/crossings.hpp"
 #include "optbench/control/margins.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/problems/helicopter/noise_objective.hpp"
@@ -64,11 +64,11 @@ ScalarMargins scalar_margins(const Matrix& a, const Matrix& b, const Matrix& c, 
   }
   // Crossings refined by bisection on log10(omega).
   const auto bisect = [](auto&& g, double x0, double x1) {
-    return control::detail::bisect_sign_change(
+    return control::kernels::bisect_sign_change(
         g, x0, x1, [](double u, double v) { return 0.5 * (u + v); });
   };
   ScalarMargins m;
-  control::detail::classical_margins(grid, value, at, bisect, m);
+  control::kernels::classical_margins(grid, value, at, bisect, m);
   return m;
 }
 

@@ -6,13 +6,13 @@
 #include <Eigen/Dense>
 
 #include "optbench/core/errors.hpp"
-#include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/kernels.hpp"
 #include "optbench/problems/helicopter/simulation_kernel.hpp"
 
 namespace optbench::heli {
 
 namespace {
-namespace cd = control::detail;
+namespace ck = control::kernels;
 
 using M3 = Eigen::Matrix3d;
 using M9 = Eigen::Matrix<double, 9, 9>;
@@ -83,18 +83,18 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   const M3 r = M3::Identity() * input_weight;
   Eigen::Matrix<double, N, N> g;
   int iterations = 0;
-  const auto status = cd::care_sign_function<N, 3>(a, b, q, r, p, g, iterations);
-  if (status != cd::CareStatus::ok) {
+  const auto status = ck::care_sign_function<N, 3>(a, b, q, r, p, g, iterations);
+  if (status != ck::CareStatus::ok) {
     if (why) *why = "sign-function Riccati solver failed (status " +
                     std::to_string(static_cast<int>(status)) + ")";
     return false;
   }
-  residual = cd::care_relative_residual<N>(a, g, q, p);
+  residual = ck::care_relative_residual<N>(a, g, q, p);
   for (int step = 0; step < 3 && residual > control::care_refine_above; ++step) {
     Eigen::MatrixXd refined = p;
-    if (!cd::newton_kleinman_step(a, g, q, refined)) break;
+    if (!ck::newton_kleinman_step(a, g, q, refined)) break;
     const Eigen::Matrix<double, N, N> candidate = 0.5 * (refined + refined.transpose());
-    const double candidate_residual = cd::care_relative_residual<N>(a, g, q, candidate);
+    const double candidate_residual = ck::care_relative_residual<N>(a, g, q, candidate);
     if (!(candidate_residual < residual)) break;
     p = candidate;
     residual = candidate_residual;
@@ -110,11 +110,11 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   // The hot path (why == nullptr) only needs "Hurwitz or not": a proof from
   // powers of closed's Cayley transform is cheaper than the eigenvalues, which are
   // computed when it fails and whenever a diagnosis is wanted.
-  if (!why && cd::proves_hurwitz<N>(closed)) {
+  if (!why && ck::proves_hurwitz<N>(closed)) {
     max_real = -std::numeric_limits<double>::infinity();  // not computed
     return true;
   }
-  max_real = cd::max_real_eigenvalue<N>(closed);
+  max_real = ck::max_real_eigenvalue<N>(closed);
   if (!(max_real < 0.0)) {
     if (why) *why = "Riccati solution not stabilising (max Re eig = " + std::to_string(max_real) + ")";
     return false;
@@ -198,7 +198,7 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
 
   // Conversion unit (DEFINITION.md section 4): G_a = -C_g A_k^-1 B_tilde + D_g.
   const M11 a_k = plant.a_bar - plant.b_bar.lazyProduct(c.k);
-  const M11x3 response = cd::solve_general<11, 3>(a_k, plant.b_tilde);
+  const M11x3 response = ck::solve_general<11, 3>(a_k, plant.b_tilde);
   c.g_a.noalias() = -plant.c_g * response;
   c.g_a.col(0) += plant.d_g_col;
   const Eigen::JacobiSVD<M3> svd(c.g_a);
@@ -312,9 +312,9 @@ Design design_controller(const Model& model, const Weights& weights) {
     M9 q_outer = M9::Zero();
     for (int i = 0; i < 3; ++i) q_outer(6 + i, 6 + i) = weights.n[static_cast<std::size_t>(4 + i)];
     const M9 g_outer = plant.b_outer * plant.b_outer.transpose() / weights.n[7];
-    core.outer_residual = cd::care_relative_residual<9>(plant.a_outer, g_outer, q_outer, core.p_outer);
+    core.outer_residual = ck::care_relative_residual<9>(plant.a_outer, g_outer, q_outer, core.p_outer);
     const M9 closed = plant.a_outer - plant.b_outer * core.f_gain;
-    core.outer_max_real = cd::max_real_eigenvalue<9>(closed);
+    core.outer_max_real = ck::max_real_eigenvalue<9>(closed);
   }
   d.A_bar = plant.a_bar;
   d.B_bar = plant.b_bar;

@@ -19,8 +19,8 @@
 #include <Eigen/Dense>
 #include <immintrin.h>
 
-#include "optbench/control/detail/kernels.hpp"
-#include "optbench/control/detail/small_gemm.hpp"
+#include "optbench/control/kernels.hpp"
+#include "optbench/control/small_gemm.hpp"
 
 namespace optbench::heli {
 
@@ -176,17 +176,17 @@ ItaeKernel best_itae_kernel() {
 
 namespace {
 
-// dst = lhs * rhs for the products below: control::detail::small_gemm (its
+// dst = lhs * rhs for the products below: control::kernels::small_gemm (its
 // header says why; inline where the build targets AVX-512, the processor's
 // AVX-512 or AVX2 kernel in other builds), Eigen's product on processors
 // without either. dst must not overlap lhs or rhs.
 template <class Dst, class Lhs, class Rhs>
 inline void multiply(Dst&& dst, const Lhs& lhs, const Rhs& rhs) {
-  const bool done = control::detail::small_gemm(
+  const bool done = control::kernels::small_gemm(
       static_cast<int>(lhs.rows()), static_cast<int>(lhs.cols()), static_cast<int>(rhs.cols()),
       lhs.data(), lhs.outerStride(), rhs.data(), rhs.outerStride(), dst.data(),
       dst.outerStride());
-  if constexpr (!control::detail::small_gemm_inline) {
+  if constexpr (!control::kernels::small_gemm_inline) {
     if (!done) dst.noalias() = lhs * rhs;
   }
 }
@@ -200,7 +200,7 @@ struct TransitionPowers {
 };
 
 void transition_powers(const M20& a_closed, double dt, TransitionPowers& out) {
-  out.phi = control::detail::expm<20>(a_closed * dt);
+  out.phi = control::kernels::expm<20>(a_closed * dt);
   out.of_two[0] = out.phi;
   out.top = 0;
   while ((2 << out.top) <= b) {
@@ -249,7 +249,7 @@ bool certify_stable(const M20& phi_block, double margin, double dt, BlockPowers&
   for (int k = 0, m = b; k <= 9; ++k, m *= 2) {
     if (k > 0) squares.square_last();
     const double bound = 0.5 * std::exp(-margin * dt * m);
-    const double norm = control::detail::norm1(squares.power[k]);
+    const double norm = control::kernels::norm1(squares.power[k]);
     if (norm < bound) return true;
     if (!(norm <= 1e4)) return false;  // growing, or not finite
   }
@@ -257,15 +257,15 @@ bool certify_stable(const M20& phi_block, double margin, double dt, BlockPowers&
 }
 
 // Largest real part of the loop's eigenvalues: from the dominant eigenvalues
-// of a power of Phi (control::detail::rightmost_real_part, which continues
+// of a power of Phi (control::kernels::rightmost_real_part, which continues
 // squaring it), else -- no convergence within 16 more squares, a horizon of
 // at least 65536 b dt -- from the Francis QR of all eigenvalues.
 double loop_max_real(const M20& a_closed, const M20& phi_power) {
   constexpr int more_squarings = 16;
   if (const auto rightmost =
-          control::detail::rightmost_real_part<20>(a_closed, phi_power, more_squarings))
+          control::kernels::rightmost_real_part<20>(a_closed, phi_power, more_squarings))
     return *rightmost;
-  return control::detail::max_real_eigenvalue<20>(a_closed);
+  return control::kernels::max_real_eigenvalue<20>(a_closed);
 }
 
 // Steady states of the three unit steps (A x_ss = -B r, B r = -e_{17+i}),
@@ -315,7 +315,7 @@ void steady_states(const M20& a_closed, const M4x20& c_input, SteadyStates& out)
   if (!structured_steady_states(a_closed, out.x_ss)) {
     M20x3 unit = M20x3::Zero();
     for (int i = 0; i < 3; ++i) unit(integrator_row + i, i) = 1.0;
-    out.x_ss = control::detail::solve_general<20, 3>(a_closed, unit);
+    out.x_ss = control::kernels::solve_general<20, 3>(a_closed, unit);
   }
   out.offset = Eigen::Matrix3d::Identity() - out.x_ss.middleRows<3>(position_row);
   out.input.noalias() = c_input * out.x_ss;
@@ -365,7 +365,7 @@ double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
   // The processor's symmetric dot-product kernel where it has AVX2 + FMA or
   // AVX-512 (half the multiply-adds of a general product; Eigen's product
   // was 7 % of a stable evaluation in SSE2 and 5 % in AVX-512 builds).
-  if (!control::detail::gram_with(control::detail::processor_kernels(), 4 * b, n, inputs.data(),
+  if (!control::kernels::gram_with(control::kernels::processor_kernels(), 4 * b, n, inputs.data(),
                                   4 * b, input_gram.data(), n))
     input_gram.noalias() = inputs.transpose() * inputs;
   Eigen::Matrix<double, 4, n> input_sum = inputs.topRows<4>();

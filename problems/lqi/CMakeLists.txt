@@ -3,5 +3,5 @@
 add_library(optbench_lqi STATIC plant.cpp lqi_problem.cpp)
 target_link_libraries(optbench_lqi PUBLIC optbench_core optbench_control
   PRIVATE $<BUILD_INTERFACE:optbench_warnings>)
-# The kernels of control/detail/kernels.hpp: a translation unit of its own.
+# The kernels of control/kernels.hpp: a translation unit of its own.
 set_source_files_properties(lqi_problem.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -11,7 +11,7 @@
 #include "optbench/core/errors.hpp"
 #include "optbench/core/parameters.hpp"
 #include "optbench/control/controller_json.hpp"
-#include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/kernels.hpp"
 
 namespace optbench::lqi {
 
@@ -162,7 +162,7 @@ LqiFitness LqiEvaluator::evaluate(const VectorRef& z) const {
 LqiFitness LqiEvaluator::evaluate(const LqiDesign& d) const {
   if (!d.ok) return penalised(LqiFitness::Outcome::design_failed, 0.0);
   try {
-    const double max_real = control::detail::max_real_eigenvalue<Eigen::Dynamic>(d.A_closed);
+    const double max_real = control::kernels::max_real_eigenvalue<Eigen::Dynamic>(d.A_closed);
     if (!std::isfinite(max_real) || max_real >= -stability_margin)
       return penalised(LqiFitness::Outcome::unstable, max_real);
 

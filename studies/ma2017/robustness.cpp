@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 #include <tbb/parallel_for.h>
 
-#include "optbench/control/detail/crossings.hpp"
+#include "optbench/control/crossings.hpp"
 #include "optbench/core/errors.hpp"
 #include "optbench/core/rng.hpp"
 
@@ -30,7 +30,7 @@ std::complex<double> scalar_response(const StateSpace& s, double omega) {
 // a and b (f(a), f(b) of opposite sign).
 template <class F>
 double refine_root(F&& f, double a, double b) {
-  return control::detail::bisect_sign_change(
+  return control::kernels::bisect_sign_change(
       f, a, b, [](double u, double v) { return std::sqrt(u * v); });
 }
 

@@ -1,4 +1,4 @@
-// The run-time dispatched kernels (detail/dispatch.hpp) and small_gemm.hpp:
+// The run-time dispatched kernels (control/dispatch.hpp) and small_gemm.hpp:
 // every kernel set this processor runs against scalar references written
 // with std::fma in the documented order (bit for bit), and against Eigen
 // (to rounding).
@@ -10,19 +10,19 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "optbench/control/detail/dispatch.hpp"
-#include "optbench/control/detail/kernels.hpp"
-#include "optbench/control/detail/small_gemm.hpp"
+#include "optbench/control/dispatch.hpp"
+#include "optbench/control/kernels.hpp"
+#include "optbench/control/small_gemm.hpp"
 #include "optbench/core/rng.hpp"
 
 namespace {
-namespace cd = optbench::control::detail;
+namespace ck = optbench::control::kernels;
 
 // The vector sets this processor runs (none on a processor without AVX2 + FMA).
-std::vector<cd::KernelSet> vector_sets() {
-  std::vector<cd::KernelSet> sets;
-  for (const auto set : {cd::KernelSet::avx2_fma, cd::KernelSet::avx512})
-    if (cd::processor_runs(set)) sets.push_back(set);
+std::vector<ck::KernelSet> vector_sets() {
+  std::vector<ck::KernelSet> sets;
+  for (const auto set : {ck::KernelSet::avx2_fma, ck::KernelSet::avx512})
+    if (ck::processor_runs(set)) sets.push_back(set);
   return sets;
 }
 
@@ -35,29 +35,29 @@ std::vector<double> random_values(optbench::Rng& rng, long count) {
 }
 
 TEST(KernelDispatch, ChoosesTheWidestSetTheProcessorRuns) {
-  const cd::KernelSet chosen = cd::processor_kernels();
-  EXPECT_TRUE(cd::processor_runs(chosen));
-  EXPECT_TRUE(cd::processor_runs(cd::KernelSet::portable));
-  if (chosen != cd::KernelSet::avx512) {
-    EXPECT_FALSE(cd::processor_runs(cd::KernelSet::avx512));
+  const ck::KernelSet chosen = ck::processor_kernels();
+  EXPECT_TRUE(ck::processor_runs(chosen));
+  EXPECT_TRUE(ck::processor_runs(ck::KernelSet::portable));
+  if (chosen != ck::KernelSet::avx512) {
+    EXPECT_FALSE(ck::processor_runs(ck::KernelSet::avx512));
   }
-  if (chosen == cd::KernelSet::portable) {
-    EXPECT_FALSE(cd::processor_runs(cd::KernelSet::avx2_fma));
+  if (chosen == ck::KernelSet::portable) {
+    EXPECT_FALSE(ck::processor_runs(ck::KernelSet::avx2_fma));
   }
-  EXPECT_EQ(cd::processor_kernels(), chosen);  // decided once
-  EXPECT_STREQ(cd::kernel_set_name(cd::KernelSet::avx512), "avx512f");
-  EXPECT_STREQ(cd::kernel_set_name(cd::KernelSet::avx2_fma), "avx2+fma");
-  EXPECT_STREQ(cd::kernel_set_name(cd::KernelSet::portable), "portable");
+  EXPECT_EQ(ck::processor_kernels(), chosen);  // decided once
+  EXPECT_STREQ(ck::kernel_set_name(ck::KernelSet::avx512), "avx512f");
+  EXPECT_STREQ(ck::kernel_set_name(ck::KernelSet::avx2_fma), "avx2+fma");
+  EXPECT_STREQ(ck::kernel_set_name(ck::KernelSet::portable), "portable");
 }
 
 TEST(KernelDispatch, PortableSetRefusesAndTouchesNothing) {
   double a[4] = {1, 2, 3, 4}, c[4] = {7, 7, 7, 7};
-  EXPECT_FALSE(cd::small_gemm_with(cd::KernelSet::portable, 2, 2, 2, a, 2, a, 2, c, 2));
-  EXPECT_FALSE(cd::gram_with(cd::KernelSet::portable, 2, 2, a, 2, c, 2));
+  EXPECT_FALSE(ck::small_gemm_with(ck::KernelSet::portable, 2, 2, 2, a, 2, a, 2, c, 2));
+  EXPECT_FALSE(ck::gram_with(ck::KernelSet::portable, 2, 2, a, 2, c, 2));
   for (double x : c) EXPECT_EQ(x, 7.0);
   double largest[2];
-  EXPECT_EQ(cd::gauss_jordan_padded_with(cd::KernelSet::portable, a, 8, 2, largest),
-            cd::Dispatched::unavailable);
+  EXPECT_EQ(ck::gauss_jordan_padded_with(ck::KernelSet::portable, a, 8, 2, largest),
+            ck::Dispatched::unavailable);
 }
 
 // C = A B, each element fma(a_ip, b_pj, acc) over p in order from zero.
@@ -79,14 +79,14 @@ TEST(SmallGemm, EveryKernelIsTheOrderedFmaChainBitForBit) {
       }
     for (const auto set : vector_sets()) {
       std::vector<double> c(expected.size(), -1.0);  // the padding rows must stay -1
-      ASSERT_TRUE(cd::small_gemm_with(set, rows, depth, cols, a.data(), lda, b.data(), ldb,
+      ASSERT_TRUE(ck::small_gemm_with(set, rows, depth, cols, a.data(), lda, b.data(), ldb,
                                       c.data(), ldc));
       for (std::size_t k = 0; k < c.size(); ++k)
         ASSERT_TRUE(same_bits(c[k], expected[k]))
-            << cd::kernel_set_name(set) << " " << rows << "x" << depth << "x" << cols << " at " << k;
+            << ck::kernel_set_name(set) << " " << rows << "x" << depth << "x" << cols << " at " << k;
     }
     std::vector<double> c(expected.size(), -1.0);
-    if (cd::small_gemm(rows, depth, cols, a.data(), lda, b.data(), ldb, c.data(), ldc)) {
+    if (ck::small_gemm(rows, depth, cols, a.data(), lda, b.data(), ldb, c.data(), ldc)) {
       for (std::size_t k = 0; k < c.size(); ++k) ASSERT_TRUE(same_bits(c[k], expected[k]));
     }
   }
@@ -95,8 +95,8 @@ TEST(SmallGemm, EveryKernelIsTheOrderedFmaChainBitForBit) {
 TEST(SmallGemm, BuildKernelRunsWhereTheProcessorHasOne) {
   // Inline in AVX-512 builds; elsewhere exactly when a vector set exists.
   double a[1] = {2.0}, b[1] = {3.0}, c[1] = {0.0};
-  const bool done = cd::small_gemm(1, 1, 1, a, 1, b, 1, c, 1);
-  EXPECT_EQ(done, cd::small_gemm_inline || cd::processor_kernels() != cd::KernelSet::portable);
+  const bool done = ck::small_gemm(1, 1, 1, a, 1, b, 1, c, 1);
+  EXPECT_EQ(done, ck::small_gemm_inline || ck::processor_kernels() != ck::KernelSet::portable);
   if (done) {
     EXPECT_EQ(c[0], 6.0);
   }
@@ -134,13 +134,13 @@ TEST(Gram, EveryKernelIsTheDocumentedOrderBitForBit) {
     const Eigen::MatrixXd eigen_gram = am.transpose() * am;
     for (const auto set : vector_sets()) {
       std::vector<double> g(static_cast<std::size_t>(ldg * n), -1.0);
-      ASSERT_TRUE(cd::gram_with(set, depth, n, a.data(), lda, g.data(), ldg));
+      ASSERT_TRUE(ck::gram_with(set, depth, n, a.data(), lda, g.data(), ldg));
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
           const double expected = gram_reference(a.data() + std::min(i, j) * lda,
                                                  a.data() + std::max(i, j) * lda, depth);
           ASSERT_TRUE(same_bits(g[j * ldg + i], expected))
-              << cd::kernel_set_name(set) << " depth " << depth << " n " << n << " (" << i
+              << ck::kernel_set_name(set) << " depth " << depth << " n " << n << " (" << i
               << "," << j << ")";
           EXPECT_NEAR(g[j * ldg + i], eigen_gram(i, j), 1e-13 * depth * (1.0 + eigen_gram.norm()));
         }
@@ -196,10 +196,10 @@ TEST(GaussJordanDispatched, EveryKernelIsTheFusedEliminationBitForBit) {
     ASSERT_TRUE(gauss_jordan_reference(expected, rows, n, largest_expected));
     for (const auto set : vector_sets()) {
       std::vector<double> got = a, largest(static_cast<std::size_t>(n));
-      ASSERT_EQ(cd::gauss_jordan_padded_with(set, got.data(), rows, n, largest.data()),
-                cd::Dispatched::done);
+      ASSERT_EQ(ck::gauss_jordan_padded_with(set, got.data(), rows, n, largest.data()),
+                ck::Dispatched::done);
       for (std::size_t k = 0; k < got.size(); ++k)
-        ASSERT_TRUE(same_bits(got[k], expected[k])) << cd::kernel_set_name(set) << " " << rows
+        ASSERT_TRUE(same_bits(got[k], expected[k])) << ck::kernel_set_name(set) << " " << rows
                                                     << "x" << n << " at " << k;
       for (int k = 0; k < n; ++k) EXPECT_TRUE(same_bits(largest[k], largest_expected[k]));
       // And it is the inverse.
@@ -220,19 +220,19 @@ TEST(GaussJordanDispatched, SingularNonFiniteAndUnsupportedShapes) {
   for (const auto set : vector_sets()) {
     double largest[3];
     std::vector<double> rank2 = {1, 2, 0, 0, 0, 0, 0, 0, 2, 4, 1, 0, 0, 0, 0, 0, 3, 6, 1, 0, 0, 0, 0, 0};
-    EXPECT_EQ(cd::gauss_jordan_padded_with(set, rank2.data(), 8, 3, largest), cd::Dispatched::refused);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, rank2.data(), 8, 3, largest), ck::Dispatched::refused);
     std::vector<double> nan(24, 0.0);
     nan[0] = 1.0;
     nan[9] = std::numeric_limits<double>::quiet_NaN();
     nan[18] = 1.0;
-    EXPECT_EQ(cd::gauss_jordan_padded_with(set, nan.data(), 8, 3, largest), cd::Dispatched::refused);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, nan.data(), 8, 3, largest), ck::Dispatched::refused);
     std::vector<double> inf(24, 0.0);
     inf[0] = std::numeric_limits<double>::infinity();
     inf[9] = inf[18] = 1.0;
-    EXPECT_EQ(cd::gauss_jordan_padded_with(set, inf.data(), 8, 3, largest), cd::Dispatched::refused);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, inf.data(), 8, 3, largest), ck::Dispatched::refused);
     std::vector<double> odd_rows(30, 0.0);
-    EXPECT_EQ(cd::gauss_jordan_padded_with(set, odd_rows.data(), 10, 3, largest),
-              cd::Dispatched::unavailable);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, odd_rows.data(), 10, 3, largest),
+              ck::Dispatched::unavailable);
   }
 }
 
@@ -247,10 +247,10 @@ TEST(GaussJordanDispatched, PaddedTemplateAgreesWithTheDynamicInverse) {
     Eigen::Matrix<double, 24, 22> padded = Eigen::Matrix<double, 24, 22>::Zero();
     padded.topRows<22>() = a;
     double log_det = 0.0;
-    ASSERT_TRUE((cd::gauss_jordan_inverse_padded<24, 22>(padded, log_det)));
+    ASSERT_TRUE((ck::gauss_jordan_inverse_padded<24, 22>(padded, log_det)));
     Eigen::MatrixXd dynamic = a;
     double log_det_dynamic = 0.0;
-    ASSERT_TRUE(cd::gauss_jordan_inverse<Eigen::Dynamic>(dynamic, log_det_dynamic));
+    ASSERT_TRUE(ck::gauss_jordan_inverse<Eigen::Dynamic>(dynamic, log_det_dynamic));
     EXPECT_LT((padded.topRows<22>() - dynamic).norm(), 1e-12 * dynamic.norm());
     EXPECT_NEAR(log_det, log_det_dynamic, 1e-12 * std::max(1.0, std::abs(log_det_dynamic)));
     EXPECT_TRUE(padded.bottomRows<2>().isZero(0.0));

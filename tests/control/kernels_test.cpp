@@ -1,4 +1,4 @@
-// The fixed-size kernels behind the helicopter fitness (detail/kernels.hpp)
+// The fixed-size kernels behind the helicopter fitness (control/kernels.hpp)
 // against Eigen's general routines and closed forms.
 #include <cmath>
 #include <limits>
@@ -10,10 +10,10 @@
 
 #include "optbench/control/control.hpp"
 #include "optbench/core/rng.hpp"
-#include "optbench/control/detail/kernels.hpp"
+#include "optbench/control/kernels.hpp"
 
 namespace {
-namespace cd = optbench::control::detail;
+namespace ck = optbench::control::kernels;
 using Dyn = Eigen::MatrixXd;
 
 // Eigen's EigenSolver, through the control library (compiled there once).
@@ -39,8 +39,8 @@ TEST(MaxRealEigenvalue, MatchesEigenSolverOnRandomMatrices) {
         for (int j = 0; j < n; ++j)
           if ((i + 2 * j + trial) % 3 == 0) a(i, j) = 0.0;
     if (trial % 7 == 2) a = (a + a.transpose()).eval();  // real spectrum
-    const double scale = std::max(cd::norm1(a), 1e-300);
-    const double error = std::abs(cd::max_real_eigenvalue<Eigen::Dynamic>(a) - eigen_max_real(a));
+    const double scale = std::max(ck::norm1(a), 1e-300);
+    const double error = std::abs(ck::max_real_eigenvalue<Eigen::Dynamic>(a) - eigen_max_real(a));
     worst = std::max(worst, error / scale);
   }
   EXPECT_LT(worst, 1e-12);
@@ -51,8 +51,8 @@ TEST(MaxRealEigenvalue, FixedSizeEqualsDynamic) {
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Matrix<double, 20, 20> a = random_matrix(rng, 20, 1.0);
     // Same algorithm; vectorisation differs between fixed and dynamic sizes.
-    EXPECT_NEAR(cd::max_real_eigenvalue<20>(a), cd::max_real_eigenvalue<Eigen::Dynamic>(Dyn(a)),
-                1e-13 * cd::norm1(a));
+    EXPECT_NEAR(ck::max_real_eigenvalue<20>(a), ck::max_real_eigenvalue<Eigen::Dynamic>(Dyn(a)),
+                1e-13 * ck::norm1(a));
   }
 }
 
@@ -71,7 +71,7 @@ TEST(MaxRealEigenvalue, KnownSpectra) {
   for (int i = 0; i < 3; ++i) d(6 + i, 6 + i) = reals[i];
   const Dyn t = random_matrix(rng, 9, 1.0) + 4.0 * Dyn::Identity(9, 9);
   const Dyn a = t * d * t.inverse();
-  EXPECT_NEAR(cd::max_real_eigenvalue<Eigen::Dynamic>(a), -0.05, 1e-11);
+  EXPECT_NEAR(ck::max_real_eigenvalue<Eigen::Dynamic>(a), -0.05, 1e-11);
 
   // Companion matrix of (s + 1)(s + 2)(s - 0.5)(s^2 + 2s + 5): roots -1, -2, 0.5, -1 +- 2i.
   // Coefficients of s^5 + 4.5 s^4 + 10.5 s^3 + 12.5 s^2 + 0.5 s - 5.
@@ -79,31 +79,31 @@ TEST(MaxRealEigenvalue, KnownSpectra) {
   const double coefficients[] = {-5.0, 0.5, 12.5, 10.5, 4.5};
   for (int i = 0; i + 1 < 5; ++i) c(i + 1, i) = 1.0;
   for (int i = 0; i < 5; ++i) c(i, 4) = -coefficients[i];
-  EXPECT_NEAR(cd::max_real_eigenvalue<Eigen::Dynamic>(c), 0.5, 1e-12);
+  EXPECT_NEAR(ck::max_real_eigenvalue<Eigen::Dynamic>(c), 0.5, 1e-12);
 
   // 2x2 blocks directly: real pair, complex pair, defective.
-  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(1.0, 2.0, 2.0, 1.0), 3.0);
-  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(-1.0, 4.0, -4.0, -1.0), -1.0);
-  EXPECT_DOUBLE_EQ(cd::max_real_eigenvalue_2x2(-2.0, 1.0, 0.0, -2.0), -2.0);
+  EXPECT_DOUBLE_EQ(ck::max_real_eigenvalue_2x2(1.0, 2.0, 2.0, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(ck::max_real_eigenvalue_2x2(-1.0, 4.0, -4.0, -1.0), -1.0);
+  EXPECT_DOUBLE_EQ(ck::max_real_eigenvalue_2x2(-2.0, 1.0, 0.0, -2.0), -2.0);
   // A nilpotent Jordan block: all eigenvalues 0.
   Dyn jordan = Dyn::Zero(6, 6);
   for (int i = 0; i + 1 < 6; ++i) jordan(i, i + 1) = 1.0;
-  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(jordan), 0.0);
-  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(Dyn::Zero(4, 4)), 0.0);
+  EXPECT_EQ(ck::max_real_eigenvalue<Eigen::Dynamic>(jordan), 0.0);
+  EXPECT_EQ(ck::max_real_eigenvalue<Eigen::Dynamic>(Dyn::Zero(4, 4)), 0.0);
 }
 
 TEST(MaxRealEigenvalue, NonFiniteInputReadsAsUnstable) {
   Dyn a = Dyn::Identity(5, 5) * -1.0;
   a(2, 3) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ck::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
   a(2, 3) = -std::numeric_limits<double>::infinity();
-  EXPECT_EQ(cd::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ck::max_real_eigenvalue<Eigen::Dynamic>(a), std::numeric_limits<double>::infinity());
 }
 
 // E^m for E = exp(a / 100) and m = 2^5 (any power of the transition
 // matrix will do for rightmost_real_part).
 Eigen::Matrix<double, 20, 20> transition_power(const Eigen::Matrix<double, 20, 20>& a) {
-  Eigen::Matrix<double, 20, 20> power = cd::expm<20>(a * 0.01);
+  Eigen::Matrix<double, 20, 20> power = ck::expm<20>(a * 0.01);
   for (int i = 0; i < 5; ++i) power = (power * power).eval();
   return power;
 }
@@ -142,7 +142,7 @@ TEST(RightmostRealPart, KnownSpectra) {
     auto pairs = rest;
     pairs.push_back({rightmost, 4.0});
     const auto a = hidden_spectrum(rng, pairs, left);
-    const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+    const auto value = ck::rightmost_real_part<20>(a, transition_power(a), 16);
     ASSERT_TRUE(value.has_value()) << rightmost;
     EXPECT_NEAR(*value, rightmost, 1e-11) << rightmost;
   }
@@ -151,7 +151,7 @@ TEST(RightmostRealPart, KnownSpectra) {
   auto pairs = rest;
   pairs.push_back({-0.5, 4.0});
   const auto a = hidden_spectrum(rng, pairs, reals);
-  const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+  const auto value = ck::rightmost_real_part<20>(a, transition_power(a), 16);
   ASSERT_TRUE(value.has_value());
   EXPECT_NEAR(*value, 0.25, 1e-11);
 }
@@ -164,10 +164,10 @@ TEST(RightmostRealPart, AgreesWithTheQrAlgorithmOrDeclines) {
   int answered = 0;
   for (int trial = 0; trial < 400; ++trial) {
     Eigen::Matrix<double, 20, 20> a = random_matrix(rng, 20, 1.0);
-    const double qr = cd::max_real_eigenvalue<20>(a);
+    const double qr = ck::max_real_eigenvalue<20>(a);
     a -= (qr + rng.uniform(-0.5, 0.5)) * Eigen::Matrix<double, 20, 20>::Identity();
-    const double expected = cd::max_real_eigenvalue<20>(a);
-    const auto value = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+    const double expected = ck::max_real_eigenvalue<20>(a);
+    const auto value = ck::rightmost_real_part<20>(a, transition_power(a), 16);
     if (!value) continue;
     ++answered;
     EXPECT_NEAR(*value, expected, 1e-12 * a.norm()) << trial;
@@ -182,14 +182,14 @@ TEST(RightmostRealPart, DeclinesTiesAndNonFiniteInput) {
   const auto a = hidden_spectrum(
       rng, {{-0.2, 3.0}, {-0.2, 7.0}, {-1.0, 1.0}, {-2.0, 2.0}, {-3.0, 3.0}, {-4.0, 4.0}},
       {-5.0, -6.0, -7.0, -8.0, -9.0, -10.0, -11.0, -12.0});
-  const auto tie = cd::rightmost_real_part<20>(a, transition_power(a), 16);
+  const auto tie = ck::rightmost_real_part<20>(a, transition_power(a), 16);
   if (tie) {
     EXPECT_NEAR(*tie, -0.2, 1e-11);
   }
   Eigen::Matrix<double, 20, 20> bad = a;
   bad(3, 4) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(cd::rightmost_real_part<20>(bad, transition_power(a), 16).has_value());
-  EXPECT_FALSE(cd::rightmost_real_part<20>(a, transition_power(bad), 16).has_value());
+  EXPECT_FALSE(ck::rightmost_real_part<20>(bad, transition_power(a), 16).has_value());
+  EXPECT_FALSE(ck::rightmost_real_part<20>(a, transition_power(bad), 16).has_value());
 }
 
 TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {
@@ -202,7 +202,7 @@ TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {
     const double shift = eigen_max_real(a) + rng.uniform(-2.0, 0.5);
     a -= shift * Dyn::Identity(n, n);
     const double max_real = eigen_max_real(a);
-    const bool claim = cd::proves_hurwitz<Eigen::Dynamic>(a);
+    const bool claim = ck::proves_hurwitz<Eigen::Dynamic>(a);
     if (max_real >= 0.0) {
       EXPECT_FALSE(claim) << "max Re = " << max_real;
     }
@@ -211,11 +211,11 @@ TEST(ProvesHurwitz, NeverClaimsAnUnstableOrMarginalMatrix) {
   }
   EXPECT_GT(proved, stable / 2);  // it is useful, not only safe
   // Marginal cases: a pure rotation, an integrator, NaN.
-  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{0.0, 1.0}, {-1.0, 0.0}}));
-  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 0.0}, {0.0, 0.0}}));
-  EXPECT_FALSE(cd::proves_hurwitz<Eigen::Dynamic>(
+  EXPECT_FALSE(ck::proves_hurwitz<Eigen::Dynamic>(Dyn{{0.0, 1.0}, {-1.0, 0.0}}));
+  EXPECT_FALSE(ck::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 0.0}, {0.0, 0.0}}));
+  EXPECT_FALSE(ck::proves_hurwitz<Eigen::Dynamic>(
       Dyn{{-1.0, std::numeric_limits<double>::quiet_NaN()}, {0.0, -1.0}}));
-  EXPECT_TRUE(cd::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 100.0}, {0.0, -2.0}}));
+  EXPECT_TRUE(ck::proves_hurwitz<Eigen::Dynamic>(Dyn{{-1.0, 100.0}, {0.0, -2.0}}));
 }
 
 TEST(GaussJordan, InverseAndLogDeterminant) {
@@ -225,7 +225,7 @@ TEST(GaussJordan, InverseAndLogDeterminant) {
     a.row(trial % 22) *= std::pow(10.0, trial % 9 - 4);  // badly scaled rows
     Eigen::Matrix<double, 22, 22> inverse = a;
     double log_abs_det = 0.0;
-    ASSERT_TRUE(cd::gauss_jordan_inverse<22>(inverse, log_abs_det));
+    ASSERT_TRUE(ck::gauss_jordan_inverse<22>(inverse, log_abs_det));
     const double residual = (a * inverse - Eigen::Matrix<double, 22, 22>::Identity()).norm() /
                             (a.norm() * inverse.norm());
     EXPECT_LT(residual, 1e-14);
@@ -244,7 +244,7 @@ TEST(AllFinite, AgreesWithEigenOnEveryKindOfEntry) {
     for (int at = 0; at < 24 * 22; at += 37) {
       Eigen::Matrix<double, 24, 22> m = Eigen::Matrix<double, 24, 22>::Constant(-big);
       m(at) = x;
-      EXPECT_EQ(cd::all_finite(m), m.allFinite()) << x << " at " << at;
+      EXPECT_EQ(ck::all_finite(m), m.allFinite()) << x << " at " << at;
     }
 }
 
@@ -252,10 +252,10 @@ TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
   Eigen::Matrix3d a;
   a << 1, 2, 3, 2, 4, 6, 0, 1, 1;  // rank 2
   double log_abs_det = 0.0;
-  EXPECT_FALSE(cd::gauss_jordan_inverse<3>(a, log_abs_det));
+  EXPECT_FALSE(ck::gauss_jordan_inverse<3>(a, log_abs_det));
   Eigen::Matrix3d b = Eigen::Matrix3d::Identity();
   b(1, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(cd::gauss_jordan_inverse<3>(b, log_abs_det));
+  EXPECT_FALSE(ck::gauss_jordan_inverse<3>(b, log_abs_det));
 }
 
 }  // namespace
@@ -265,7 +265,7 @@ TEST(GaussJordan, SingularAndNonFiniteAreRefused) {
 // of the solver's shape (22 x 11 in 24 padded rows, 11 right-hand sides).
 using Stack = Eigen::Matrix<double, 24, 11>;
 bool solve_stack(const Stack& a, const Stack& b, Eigen::Matrix<double, 11, 11>& x) {
-  return cd::least_squares_colpiv<24, 11, 11>(a, b, 1e-10, x);
+  return ck::least_squares_colpiv<24, 11, 11>(a, b, 1e-10, x);
 }
 
 TEST(LeastSquaresColPiv, MatchesEigenColPivQr) {
@@ -327,10 +327,10 @@ TEST(LogOfProduct, MatchesTheSumOfLogarithmsWithoutOverflow) {
       x[i] = std::exp(rng.uniform(-700.0, 700.0));  // the product over/underflows
       sum += std::log(x[i]);
     }
-    EXPECT_NEAR(cd::log_of_product(x, n), sum, 1e-12 * std::max(1.0, std::abs(sum))) << trial;
+    EXPECT_NEAR(ck::log_of_product(x, n), sum, 1e-12 * std::max(1.0, std::abs(sum))) << trial;
   }
   const double tiny[] = {std::numeric_limits<double>::denorm_min(), 1.0, 0.5};
-  EXPECT_NEAR(cd::log_of_product(tiny, 3), std::log(std::numeric_limits<double>::denorm_min()) +
+  EXPECT_NEAR(ck::log_of_product(tiny, 3), std::log(std::numeric_limits<double>::denorm_min()) +
                                                std::log(0.5), 1e-12);
 }
 
@@ -351,13 +351,13 @@ TEST(CareSignFunction, StoppingOnTheErrorEstimateKeepsRoundingAccuracy) {
     const Eigen::Matrix3d r = Eigen::Matrix3d::Identity() * std::pow(10.0, trial % 5 - 2);
     M11 p, p_strict, g;
     int iterations = 0, strict_iterations = 0;
-    if (cd::care_sign_function<11, 3>(a, b, q, r, p, g, iterations) != cd::CareStatus::ok)
+    if (ck::care_sign_function<11, 3>(a, b, q, r, p, g, iterations) != ck::CareStatus::ok)
       continue;
-    cd::SignIterationSettings strict;
+    ck::SignIterationSettings strict;
     strict.tolerance = 1e-15;
     const auto strict_status =
-        cd::care_sign_function<11, 3>(a, b, q, r, p_strict, g, strict_iterations, strict);
-    ASSERT_EQ(strict_status, cd::CareStatus::ok) << trial;
+        ck::care_sign_function<11, 3>(a, b, q, r, p_strict, g, strict_iterations, strict);
+    ASSERT_EQ(strict_status, ck::CareStatus::ok) << trial;
     ++solved;
     if (iterations < strict_iterations) ++fewer;
     // P agrees with the strict solution to well within the conditioning of
@@ -365,8 +365,8 @@ TEST(CareSignFunction, StoppingOnTheErrorEstimateKeepsRoundingAccuracy) {
     // (measured: median ratio 1.0, largest 2.9 over these trials).
     EXPECT_LE((p - p_strict).cwiseAbs().maxCoeff(), 1e-10 * p_strict.cwiseAbs().maxCoeff())
         << trial;
-    EXPECT_LE(cd::care_relative_residual<11>(a, g, q, p),
-              4.0 * cd::care_relative_residual<11>(a, g, q, p_strict) + 1e-14)
+    EXPECT_LE(ck::care_relative_residual<11>(a, g, q, p),
+              4.0 * ck::care_relative_residual<11>(a, g, q, p_strict) + 1e-14)
         << trial;
   }
   EXPECT_GE(solved, 150);

@@ -12,9 +12,9 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/control/detail/small_gemm.hpp"
+#include "optbench/control/small_gemm.hpp"
 
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 
 // Why a Riccati solve failed; `ok` when P is the stabilising solution.
 enum class CareStatus {
@@ -784,12 +784,12 @@ bool proves_hurwitz(const Eigen::Matrix<double, N, N>& a, int max_squarings = 14
   return false;
 }
 
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels
 
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 // One Newton-Kleinman step (Kleinman 1968, IEEE TAC 13:114-115): with
 // A_c = A - G P, the solution X of A_c'X + X A_c + Q + P G P = 0 replaces P.
 // Returns false (P untouched) when the Lyapunov equation is singular.
 bool newton_kleinman_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                           const Eigen::MatrixXd& q, Eigen::MatrixXd& p);
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels

@@ -18,20 +18,20 @@
 // then small_gemm returns false and the caller keeps Eigen's product.
 //
 // Only intrinsics, no Eigen: the header may be included next to Eigen code.
-#include "optbench/control/detail/dispatch.hpp"
+#include "optbench/control/dispatch.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 
 #if defined(__AVX512F__)
 inline constexpr bool small_gemm_inline = true;
 
 namespace small_gemm_impl {
 #define OPTBENCH_KERNEL_TARGET
-#include "optbench/control/detail/small_gemm_avx512.inc"
+#include "optbench/control/small_gemm_avx512.inc"
 #undef OPTBENCH_KERNEL_TARGET
 }  // namespace small_gemm_impl
 
@@ -53,4 +53,4 @@ inline bool small_gemm(int rows, int depth, int cols, const double* a, long lda,
 }
 #endif
 
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels

@@ -13,7 +13,7 @@
 #include <limits>
 #include <vector>
 
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 
 // A root of g on [lo, hi] (g(lo), g(hi) of opposite signs) by `iterations`
 // halvings of the bracket at midpoint(lo, hi); the last bracket's midpoint.
@@ -84,4 +84,4 @@ void classical_margins(const std::vector<double>& grid, const std::vector<std::c
   m.phase_crossover = lower_limits ? m.phase_crossover_lower : m.phase_crossover_upper;
 }
 
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels

@@ -13,7 +13,7 @@
 // other inline function of a shared header: an inline function compiled
 // with other instruction-set flags in one translation unit could be the copy
 // the linker keeps for all of them.
-namespace optbench::control::detail {
+namespace optbench::control::kernels {
 
 // A kernel set, in increasing order of width.
 enum class KernelSet { portable, avx2_fma, avx512 };
@@ -60,4 +60,4 @@ enum class Dispatched { unavailable, refused, done };
 // run, or rows not a multiple of 8.
 Dispatched gauss_jordan_padded_with(KernelSet set, double* a, int rows, int n, double* largest);
 
-}  // namespace optbench::control::detail
+}  // namespace optbench::control::kernels
