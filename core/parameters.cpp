@@ -27,6 +27,12 @@ ParameterSpec ParameterSpec::text(std::string name, std::string def, std::string
   return {std::move(name), Kind::text, 0.0, 0.0, 0.0, {std::move(def)}, std::move(what)};
 }
 
+ParameterSpec ParameterSpec::file(std::string name, std::string def, std::string what) {
+  ParameterSpec spec = text(std::move(name), std::move(def), std::move(what));
+  spec.paths = true;
+  return spec;
+}
+
 ParameterSpec ParameterSpec::alias(std::string retired, std::string choice) && {
   aliases.emplace_back(std::move(retired), std::move(choice));
   return std::move(*this);

@@ -23,12 +23,17 @@ struct ParameterSpec {
   // choice: retired names still accepted, each standing for one of `choices`
   // (old suite files keep working; the record names the choice).
   std::vector<std::pair<std::string, std::string>> aliases = {};
+  // text: a file path, or a comma-separated list of them; a suite file
+  // resolves relative ones against its own folder (harness/README.md).
+  bool paths = false;
 
   static ParameterSpec integer(std::string name, long def, long lo, long hi, std::string what);
   static ParameterSpec real(std::string name, double def, double lo, double hi, std::string what);
   static ParameterSpec choice(std::string name, std::vector<std::string> options, std::string what);
   // Free text (e.g. a file path); `def` may be empty.
   static ParameterSpec text(std::string name, std::string def, std::string what);
+  // Text naming a file, or comma-separated files (`paths` set).
+  static ParameterSpec file(std::string name, std::string def, std::string what);
   // This choice, also accepting `retired` as a name of `choice`.
   ParameterSpec alias(std::string retired, std::string choice) &&;
 };

@@ -344,8 +344,9 @@ void order_longest_first(const Suite& suite, std::vector<Job>& jobs) {
     if (timed[job.problem]) continue;
     timed[job.problem] = true;
     try {
-      const auto problem =
-          problem_registry().make(suite.problems[job.problem].name, suite.problems[job.problem].options);
+      const auto& sp = suite.problems[job.problem];
+      const std::shared_ptr<Problem> problem =
+          sp.instance ? sp.instance : problem_registry().make(sp.name, sp.options);
       const Bounds b = problem->bounds();
       const Vector x = 0.5 * (b.lower + b.upper);
       double best = 1e30;
@@ -372,7 +373,10 @@ void order_longest_first(const Suite& suite, std::vector<Job>& jobs) {
 
 SuiteInstances::SuiteInstances(const Suite& s, const MakeOptimizer& make_optimizer)
     : suite(s), build(build_info()) {
-  for (const auto& p : suite.problems) problems.push_back(problem_registry().make(p.name, p.options));
+  // The instances validation built (suite.hpp); a suite assembled in code
+  // without them builds its problems here.
+  for (const auto& p : suite.problems)
+    problems.push_back(p.instance ? p.instance : problem_registry().make(p.name, p.options));
   for (const auto& o : suite.optimizers)
     optimizers.push_back(make_optimizer ? make_optimizer(o)
                                         : optimizer_registry().make(o.name, o.parameters));

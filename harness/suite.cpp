@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <set>
@@ -149,6 +150,41 @@ std::unique_ptr<T> validate_entry(const Registry<T>& registry, const std::string
   } catch (const std::exception& e) {
     throw ConfigError(params_path + ": " + e.what());
   }
+}
+
+// `options` with each relative path of a `paths` option of `entry` resolved
+// against `base_dir` (the suite file's folder); a comma-separated value is
+// resolved element by element. A relative path that names nothing there but
+// does from the working directory is kept as written, with a note.
+json resolve_option_paths(const RegistryEntry<Problem>& entry, json options,
+                          const std::filesystem::path& base_dir, const std::string& where) {
+  if (base_dir.empty()) return options;
+  for (const auto& spec : entry.parameters) {
+    if (!spec.paths || !options.contains(spec.name) || !options.at(spec.name).is_string()) continue;
+    const std::string value = options.at(spec.name).get<std::string>();
+    std::string resolved;
+    std::size_t start = 0;
+    while (start <= value.size()) {
+      const std::size_t comma = std::min(value.find(',', start), value.size());
+      std::string item = value.substr(start, comma - start);
+      const std::filesystem::path file(item);
+      if (!item.empty() && file.is_relative()) {
+        std::error_code error;
+        const std::filesystem::path beside = base_dir / file;
+        if (std::filesystem::exists(beside, error) || !std::filesystem::exists(file, error))
+          item = beside.string();
+        else
+          std::cerr << "optbench: note: " << where << "." << spec.name << " = '" << file.string()
+                    << "' is not in the suite file's folder '" << base_dir.string()
+                    << "'; taken relative to the working directory (suite files name paths "
+                       "relative to their own folder)\n";
+      }
+      resolved += (start ? "," : "") + item;
+      start = comma + 1;
+    }
+    options[spec.name] = resolved;
+  }
+  return options;
 }
 
 // A grid value as it appears in a label: strings as they are, numbers as JSON.
@@ -363,8 +399,13 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir, S
                           "' is used twice; give each problem instance its own label");
       std::unique_ptr<Problem> problem;
       try {
-        problem = validate_entry(problem_registry(), sp.name, instance_options, path + ".name",
-                                 where + ".options");
+        const auto& registry = problem_registry();
+        problem = validate_entry(registry, sp.name,
+                                 use == SuiteUse::run && registry.contains(sp.name)
+                                     ? resolve_option_paths(registry.find(sp.name), instance_options,
+                                                            base_dir, where + ".options")
+                                     : instance_options,
+                                 path + ".name", where + ".options");
       } catch (const ConfigError& e) {
         if (use != SuiteUse::results) throw;
         if (suite.evaluations_per_dimension > 0 && evaluations == 0)
@@ -392,6 +433,7 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir, S
                             "' has no known optimum, so precisions f - f_opt are undefined");
         for (double precision : precisions) sp.targets.push_back(*optimum + precision);
       }
+      sp.instance = std::move(problem);
       suite.problems.push_back(std::move(sp));
     }
   });

@@ -6,12 +6,14 @@
 // (e.g. "suite.optimizers[1].parameters.colony") rather than mid-suite.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "optbench/core/problem.hpp"
 #include "optbench/core/termination.hpp"
 
 namespace optbench {
@@ -25,6 +27,10 @@ struct SuiteProblem {
   // budget.evaluations_per_dimension times the problem's dimension.
   std::int64_t max_evaluations = 0;
   std::int64_t dimension = 0;
+  // The instance validation built from `options` with their file paths
+  // resolved (below); the runner evaluates this one, so each problem (and its
+  // model file) is built once. Null where a reader could not build it.
+  std::shared_ptr<Problem> instance;
 };
 
 struct SuiteOptimizer {
@@ -79,6 +85,13 @@ enum class SuiteUse { run, results };
 // "plugins" (an array of shared-library paths, relative to `base_dir`; or, in
 // the canonical form, objects {"file", "path"}) are loaded first, each with
 // load_plugin(path, "suite.plugins[i]").
+// Problem options that name files (ParameterSpec::paths: helicopter "model",
+// lqi-tuning "plant", sysid "records" and "fixed_model") resolve relative
+// paths against `base_dir` too, the suite file's folder; a relative path that
+// names nothing there but does from the working directory (the rule of suite
+// files written before this one) is taken from there with a note on stderr.
+// `options` keeps the paths as written; the instance is built from the
+// resolved ones.
 Suite parse_suite(const nlohmann::json& document, const std::filesystem::path& base_dir = {},
                   SuiteUse use = SuiteUse::run);
 Suite load_suite_file(const std::filesystem::path& path);

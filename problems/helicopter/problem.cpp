@@ -112,7 +112,7 @@ nlohmann::json HelicopterProblem::describe(const VectorRef& z) const {
 
 RegistryEntry<Problem> helicopter_registry_entry() {
   std::vector<ParameterSpec> specs{
-      ParameterSpec::text("model", "",
+      ParameterSpec::file("model", "",
                           "helicopter model file (optbench-helicopter-model/1 JSON); empty: the "
                           "built-in Mettler R-50 hover model"),
       ParameterSpec::real("l1", 1.0, 0.0, 1e12, "weight of the ITAE term of F"),

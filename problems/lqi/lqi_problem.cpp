@@ -406,7 +406,7 @@ RegistryEntry<Problem> lqi_registry_entry() {
       "lqi-tuning",
       "LQI weight tuning of a linear plant from a file: ITAE + effort of step experiments "
       "(the helicopter spec's fitness for one LQI loop)",
-      {ParameterSpec::text(
+      {ParameterSpec::file(
            "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)"),
        ParameterSpec::text("effort_on", "",
                            "what the effort term charges, overriding the file's fitness.effort_on: "

@@ -20,11 +20,11 @@ double SubModelProblem::evaluate(const VectorRef& x) const { return cost_->cost(
 std::vector<RegistryEntry<Problem>> sysid_registry_entries() {
   std::vector<RegistryEntry<Problem>> out;
   const std::vector<ParameterSpec> specs{
-      ParameterSpec::text("records", "",
+      ParameterSpec::file("records", "",
                           "flight records: a directory of *.csv or a comma-separated file list"),
       ParameterSpec::integer("smoothing_passes", 1, 0, 20,
                              "passes of the eq. (2) five-point cubic filter on measured outputs"),
-      ParameterSpec::text("fixed_model", "",
+      ParameterSpec::file("fixed_model", "",
                           "heli model file supplying the parameters outside the sub-model "
                           "(empty: built-in Mettler R-50)")};
   for (auto sub : {SubModel::attitude, SubModel::velocity, SubModel::heave_yaw})

@@ -3,6 +3,9 @@ optbench_test(harness_tests LINK optbench_harness
   distributed_test.cpp report_test.cpp export_test.cpp)
 # The progress ETA's weighting (harness/eta.hpp), a pure function: on its own.
 optbench_test(eta_tests LINK optbench_harness SOURCES eta_test.cpp)
+# Problem option paths in suite files and the instances validation builds.
+optbench_test(suite_paths_tests LINK optbench_harness SOURCES suite_paths_test.cpp)
+target_compile_definitions(suite_paths_tests PRIVATE OPTBENCH_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The MPI back-end end to end (starts mpirun and the optbench executable).
 if(TARGET optbench_harness_mpi AND MPIEXEC_EXECUTABLE)
