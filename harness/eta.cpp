@@ -4,7 +4,7 @@
 
 namespace optbench {
 
-EtaEstimate::EtaEstimate(std::vector<Run> pending) {
+EtaEstimate::EtaEstimate(const std::vector<Run>& pending) {
   for (const Run& r : pending) {
     if (r.problem >= pending_budget_.size()) {
       pending_budget_.resize(r.problem + 1, 0.0);

@@ -20,7 +20,7 @@ class EtaEstimate {
     std::size_t problem = 0;
     std::int64_t budget = 0;
   };
-  explicit EtaEstimate(std::vector<Run> pending);
+  explicit EtaEstimate(const std::vector<Run>& pending);
 
   // The pending run of `problem` with `budget` took `run_seconds`.
   void finished(std::size_t problem, std::int64_t budget, double run_seconds);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -96,7 +97,7 @@ class InterruptObserver final : public Observer {
 };
 
 std::string clock_text(double seconds) {
-  const auto s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   char text[32];
   if (s >= 3600)
     std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
@@ -143,13 +144,14 @@ class Progress {
     std::fflush(stderr);
   }
 
-  void finish_line() {
+  void finish_line() const {
     if (!quiet_ && tty_ && done_ < total_) std::fprintf(stderr, "\n");
   }
 
  private:
   static std::vector<EtaEstimate::Run> eta_runs(const Suite& suite, const std::vector<Job>& jobs) {
     std::vector<EtaEstimate::Run> runs;
+    runs.reserve(jobs.size());
     for (const Job& j : jobs) runs.push_back({j.problem, suite.problems[j.problem].max_evaluations});
     return runs;
   }
@@ -180,7 +182,7 @@ std::string read_text(const fs::path& path) {
 json effective_parameters(const json& entry) {
   if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
     return entry.value("parameters", json::object());
-  const json given = entry.value("parameters", json::object());
+  json given = entry.value("parameters", json::object());
   try {
     return optimizer_registry().make(entry["name"].get<std::string>(), given)->parameters();
   } catch (const std::exception&) {
