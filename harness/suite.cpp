@@ -433,7 +433,7 @@ Suite parse_suite(const json& document, const std::filesystem::path& base_dir, S
                             "' has no known optimum, so precisions f - f_opt are undefined");
         for (double precision : precisions) sp.targets.push_back(*optimum + precision);
       }
-      sp.instance = std::move(problem);
+      if (use == SuiteUse::run) sp.instance = std::move(problem);  // readers evaluate nothing
       suite.problems.push_back(std::move(sp));
     }
   });

@@ -29,7 +29,7 @@ struct SuiteProblem {
   std::int64_t dimension = 0;
   // The instance validation built from `options` with their file paths
   // resolved (below); the runner evaluates this one, so each problem (and its
-  // model file) is built once. Null where a reader could not build it.
+  // model file) is built once. Null for readers (SuiteUse::results).
   std::shared_ptr<Problem> instance;
 };
 
