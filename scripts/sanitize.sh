@@ -11,8 +11,9 @@
 #   OPTBENCH_ASAN_FILTER='^Runner' scripts/sanitize.sh                     # ctest -R subset
 #
 # What CI runs under the sanitizers (defaults; measured in results/reliability.md):
-# - Built: only the test executables of the modules below and `optbench`
-#   (the crash-safety tests run it), not the benchmarks and not ma2017_tests.
+# - Built: only the test executables of the modules below, `optbench` and
+#   `optbench-ma2017` (the crash-safety and command-line tests run them), not
+#   the benchmarks and not ma2017_tests.
 # - Run: every test of those executables (core, control, optimizers, the
 #   classic, bbob, helicopter, sysid, lqi and command problems, harness,
 #   reliability, fuzz corpus replay); none is excluded by default
@@ -47,7 +48,7 @@ cd "$(dirname "$0")/.."
 source scripts/generator.sh
 build_dir=${OPTBENCH_ASAN_DIR:-build/asan}
 jobs=${OPTBENCH_JOBS:-$(nproc)}
-default_targets="core_tests control_tests optimizer_tests classic_tests bbob_tests helicopter_tests sysid_tests lqi_tests command_tests harness_tests reliability_tests fuzz_corpus_tests optbench"
+default_targets="core_tests control_tests optimizer_tests initial_points_tests classic_tests bbob_tests helicopter_tests sysid_tests lqi_tests command_tests harness_tests eta_tests report_section_tests suite_paths_tests reliability_tests fuzz_corpus_tests optbench optbench-ma2017"
 targets=${OPTBENCH_ASAN_TARGETS:-$default_targets}
 exclude=${OPTBENCH_ASAN_EXCLUDE-}
 started=$(date +%s)
