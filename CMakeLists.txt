@@ -93,9 +93,13 @@ if(OPTBENCH_SANITIZE)
   target_link_options(optbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Public headers are included as <optbench/MODULE/...>. In the build tree
-# that prefix is a link to the source root; installed, it is
-# PREFIX/include/optbench (see cmake/install.cmake).
+# Inside the tree every include is a path relative to the including file
+# ("../core/problem.hpp"), which a reader of a bare checkout and any tool can
+# follow, and which holds unchanged in the installed tree (the headers keep
+# their folders under PREFIX/include/optbench, cmake/install.cmake). Code
+# written against the installed package includes <optbench/MODULE/...>; in
+# the build tree that prefix is a link to the source root, so the same code
+# (the README's samples, tests/docs) also builds against a build folder.
 set(OPTBENCH_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${OPTBENCH_BUILD_INCLUDE_DIR})
 if(NOT EXISTS ${OPTBENCH_BUILD_INCLUDE_DIR}/optbench)

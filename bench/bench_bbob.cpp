@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "optbench/problems/bbob/bbob.hpp"
-#include "optbench/problems/bbob/legacy_random.hpp"
+#include "../problems/bbob/bbob.hpp"
+#include "../problems/bbob/legacy_random.hpp"
 
 namespace {
 
@@ -182,8 +182,7 @@ struct Naive {
         return std::min(s0, dd + s * s1) + 10.0 * (dd - cosines) + 1e4 * penalty(Vec(x, x + d)) +
                fopt;
       }
-      default:
-        std::abort();
+      default: std::abort();
     }
   }
 };

@@ -7,9 +7,9 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/rng.hpp"
+#include "../problems/helicopter/problem.hpp"
 
 namespace {
 using namespace optbench;
@@ -111,6 +111,11 @@ void BM_Batch(benchmark::State& state) {
 BENCHMARK(BM_SingleStable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SingleUnstable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SingleBoxSample)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Batch)->Args({1, 20})->Args({2, 20})->Args({1, 40})->Args({2, 40})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_Batch)
+    ->Args({1, 20})
+    ->Args({2, 20})
+    ->Args({1, 40})
+    ->Args({2, 40})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

@@ -5,14 +5,13 @@
 // Run: build/release/bench/bench_optimizers --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/classic/functions.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/optimizer.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/classic/functions.hpp"
 
 #ifdef OPTBENCH_HAVE_PAGMO
 #include <pagmo/algorithms/bee_colony.hpp>
@@ -57,9 +56,15 @@ void BM_optbench_abc(benchmark::State& s) { run_optbench(s, "abc", R"({"colony":
 // The "paper" presets are the settings of the pagmo2 runs below (de rand/1/bin
 // F 0.5 CR 0.9, pso gbest, sga with the paper's GA settings), so each pair
 // does the same work per evaluation.
-void BM_optbench_de(benchmark::State& s) { run_optbench(s, "de", R"({"preset": "ma2017", "population": 20})"); }
-void BM_optbench_pso(benchmark::State& s) { run_optbench(s, "pso", R"({"preset": "ma2017", "swarm": 20})"); }
-void BM_optbench_ga(benchmark::State& s) { run_optbench(s, "ga", R"({"preset": "ma2017", "population": 20})"); }
+void BM_optbench_de(benchmark::State& s) {
+  run_optbench(s, "de", R"({"preset": "ma2017", "population": 20})");
+}
+void BM_optbench_pso(benchmark::State& s) {
+  run_optbench(s, "pso", R"({"preset": "ma2017", "swarm": 20})");
+}
+void BM_optbench_ga(benchmark::State& s) {
+  run_optbench(s, "ga", R"({"preset": "ma2017", "population": 20})");
+}
 BENCHMARK(BM_optbench_abc)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_optbench_de)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_optbench_pso)->Unit(benchmark::kMillisecond)->MinTime(1.0);
@@ -100,7 +105,9 @@ void BM_pagmo_bee_colony(benchmark::State& s) {
   run_pagmo(s, [](unsigned seed) { return pagmo::algorithm{pagmo::bee_colony(5000, 20, seed)}; });
 }
 void BM_pagmo_de(benchmark::State& s) {
-  run_pagmo(s, [](unsigned seed) { return pagmo::algorithm{pagmo::de(10000, 0.5, 0.9, 7u, 1e-300, 1e-300, seed)}; });
+  run_pagmo(s, [](unsigned seed) {
+    return pagmo::algorithm{pagmo::de(10000, 0.5, 0.9, 7u, 1e-300, 1e-300, seed)};
+  });
 }
 void BM_pagmo_pso(benchmark::State& s) {
   run_pagmo(s, [](unsigned seed) {
@@ -109,7 +116,8 @@ void BM_pagmo_pso(benchmark::State& s) {
 }
 void BM_pagmo_sga(benchmark::State& s) {
   run_pagmo(s, [](unsigned seed) {
-    return pagmo::algorithm{pagmo::sga(10000, 0.8, 15.0, 0.2, 20.0, 2u, "sbx", "polynomial", "tournament", seed)};
+    return pagmo::algorithm{
+        pagmo::sga(10000, 0.8, 15.0, 0.2, 20.0, 2u, "sbx", "polynomial", "tournament", seed)};
   });
 }
 BENCHMARK(BM_pagmo_bee_colony)->Unit(benchmark::kMillisecond)->MinTime(1.0);
@@ -152,9 +160,9 @@ void run_batch(benchmark::State& state, const optbench::Problem& problem, bool p
     ev.evaluate(pop, values);
     benchmark::DoNotOptimize(values.data());
   }
-  state.counters["ns_per_eval"] = benchmark::Counter(
-      20.0 * static_cast<double>(state.iterations()) * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_eval"] =
+      benchmark::Counter(20.0 * static_cast<double>(state.iterations()) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_batch20_cheap_serial(benchmark::State& s) {

@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/bench/quality_pagmo_side.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/classic/functions.hpp"
+#include "../core/optimizer.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/classic/functions.hpp"
+#include "quality_pagmo_side.hpp"
 
 namespace {
 
@@ -90,26 +90,41 @@ void BM_function_only(benchmark::State& state) {
     x[0] += 1e-12;
     benchmark::DoNotOptimize(objective(x.data(), d));
   }
-  state.counters["ns_per_eval"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_eval"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-#define OPTBENCH_PAIR(ours, theirs)                                                        \
-  BENCHMARK_CAPTURE(BM_optbench, ours, std::string(#ours))                                 \
-      ->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond)->MinTime(0.5);                     \
-  BENCHMARK_CAPTURE(BM_pagmo, theirs, std::string("pagmo-" #theirs))                       \
-      ->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond)->MinTime(0.5)
+#define OPTBENCH_PAIR(ours, theirs)                                  \
+  BENCHMARK_CAPTURE(BM_optbench, ours, std::string(#ours))           \
+      ->Arg(10)                                                      \
+      ->Arg(30)                                                      \
+      ->Unit(benchmark::kMillisecond)                                \
+      ->MinTime(0.5);                                                \
+  BENCHMARK_CAPTURE(BM_pagmo, theirs, std::string("pagmo-" #theirs)) \
+      ->Arg(10)                                                      \
+      ->Arg(30)                                                      \
+      ->Unit(benchmark::kMillisecond)                                \
+      ->MinTime(0.5)
 
 BENCHMARK(BM_function_only)->Arg(10)->Arg(30);
 OPTBENCH_PAIR(cmaes, cmaes);
 OPTBENCH_PAIR(lshade, sade);
 BENCHMARK_CAPTURE(BM_optbench, jade, std::string("jade"))
-    ->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+    ->Arg(10)
+    ->Arg(30)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 BENCHMARK_CAPTURE(BM_optbench, jde, std::string("jde"))
-    ->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+    ->Arg(10)
+    ->Arg(30)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 BENCHMARK_CAPTURE(BM_pagmo, de1220, std::string("pagmo-de1220"))
-    ->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+    ->Arg(10)
+    ->Arg(30)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 OPTBENCH_PAIR(de, de);
 OPTBENCH_PAIR(ga, sga);
 OPTBENCH_PAIR(pso, pso);

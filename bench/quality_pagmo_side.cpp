@@ -1,4 +1,4 @@
-#include "optbench/bench/quality_pagmo_side.hpp"
+#include "quality_pagmo_side.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -53,15 +53,16 @@ struct PagmoProblem {
 
 pagmo::algorithm make(const std::string& name, unsigned generations, unsigned seed) {
   if (name == "pagmo-cmaes")
-    return pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, 0.5, 1e-12, 1e-12, false,
-                                         true, seed)};
+    return pagmo::algorithm{
+        pagmo::cmaes(generations, -1, -1, -1, -1, 0.5, 1e-12, 1e-12, false, true, seed)};
   if (name == "pagmo-de")
     return pagmo::algorithm{pagmo::de(generations, 0.8, 0.9, 2u, 1e-300, 1e-300, seed)};
   if (name == "pagmo-sade")
     return pagmo::algorithm{pagmo::sade(generations, 2u, 1u, 1e-300, 1e-300, false, seed)};
   if (name == "pagmo-de1220")
-    return pagmo::algorithm{pagmo::de1220(
-        generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-300, 1e-300, false, seed)};
+    return pagmo::algorithm{pagmo::de1220(generations,
+                                          pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-300,
+                                          1e-300, false, seed)};
   if (name == "pagmo-sga") {
     pagmo::sga a(generations);
     a.set_seed(seed);
@@ -72,7 +73,8 @@ pagmo::algorithm make(const std::string& name, unsigned generations, unsigned se
     a.set_seed(seed);
     return pagmo::algorithm{a};
   }
-  if (name == "pagmo-bee_colony") return pagmo::algorithm{pagmo::bee_colony(generations, 20u, seed)};
+  if (name == "pagmo-bee_colony")
+    return pagmo::algorithm{pagmo::bee_colony(generations, 20u, seed)};
   throw std::invalid_argument("unknown pagmo algorithm " + name);
 }
 
@@ -86,8 +88,9 @@ double run_pagmo(const std::string& name, const Objective& objective,
   state->objective = &objective;
   pagmo::problem prob{PagmoProblem{state, lower, upper}};
   const auto d = static_cast<double>(lower.size());
-  const unsigned population =
-      name == "pagmo-cmaes" ? 4u + static_cast<unsigned>(std::floor(3.0 * std::log(d))) : kPopulation;
+  const unsigned population = name == "pagmo-cmaes"
+                                  ? 4u + static_cast<unsigned>(std::floor(3.0 * std::log(d)))
+                                  : kPopulation;
   unsigned restart = 0;
   try {
     while (state->used < budget) {

@@ -51,15 +51,14 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-
-#include "optbench/bench/quality_pagmo_side.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../core/optimizer.hpp"
+#include "../harness/stats.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "quality_pagmo_side.hpp"
 
 namespace {
 
@@ -108,17 +107,19 @@ std::pair<std::string, nlohmann::json> parse_algorithm(const std::string& label)
   const std::string name = label.substr(0, slash);
   while (slash != std::string::npos) {
     const std::size_t next = label.find('/', slash + 1);
-    const std::string item = label.substr(slash + 1, next == std::string::npos ? next : next - slash - 1);
+    const std::string item =
+        label.substr(slash + 1, next == std::string::npos ? next : next - slash - 1);
     const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("algorithm override without '=': " + item);
+    if (eq == std::string::npos)
+      throw std::invalid_argument("algorithm override without '=': " + item);
     parameters[item.substr(0, eq)] = nlohmann::json::parse(item.substr(eq + 1));
     slash = next;
   }
   return {name, parameters};
 }
 
-double run_optbench(const std::string& label, const optbench::Problem& problem,
-                    std::int64_t budget, unsigned seed) {
+double run_optbench(const std::string& label, const optbench::Problem& problem, std::int64_t budget,
+                    unsigned seed) {
   const auto [name, parameters] = parse_algorithm(label);
   const auto opt = optbench::optimizer_registry().make(name, parameters);
   optbench::Termination t;
@@ -144,7 +145,8 @@ std::string arg_value(int argc, char** argv, const std::string& key, const std::
 
 int run_command(int argc, char** argv) {
   const int seeds = std::stoi(arg_value(argc, argv, "--seeds", "15"));
-  const std::int64_t classic_budget = std::stoll(arg_value(argc, argv, "--classic-budget", "200000"));
+  const std::int64_t classic_budget =
+      std::stoll(arg_value(argc, argv, "--classic-budget", "200000"));
   const std::int64_t bbob_budget = std::stoll(arg_value(argc, argv, "--bbob-budget", "100000"));
   const int bbob_dimension = std::stoi(arg_value(argc, argv, "--bbob-dimension", "10"));
   const std::string which = arg_value(argc, argv, "--functions", "all");
@@ -163,16 +165,20 @@ int run_command(int argc, char** argv) {
   if (which == "all" || which == "classic" || listed)
     for (const char* f : {"sphere", "rastrigin", "rosenbrock", "ackley"})
       if (!listed || wanted_label(std::string(f) + "-30"))
-        problems.push_back({std::string(f) + "-30", "classic", f, {{"dimension", 30}}, false,
-                            classic_budget});
+        problems.push_back(
+            {std::string(f) + "-30", "classic", f, {{"dimension", 30}}, false, classic_budget});
   const bool have_bbob = optbench::problem_registry().contains("bbob");
   if (have_bbob && (which == "all" || which == "bbob" || listed))
     for (int f = 1; f <= 24; ++f) {
       char label[16];
       std::snprintf(label, sizeof label, "bbob-f%02d", f);
       if (listed && !wanted_label(label)) continue;
-      problems.push_back({label, "bbob", "bbob", {{"function", f}, {"dimension", bbob_dimension}},
-                          true, bbob_budget});
+      problems.push_back({label,
+                          "bbob",
+                          "bbob",
+                          {{"function", f}, {"dimension", bbob_dimension}},
+                          true,
+                          bbob_budget});
     }
 
   // optbench optimisers present in the registry, then the pagmo ones.
@@ -214,8 +220,8 @@ int run_command(int argc, char** argv) {
       optimum[i] = problem->known_optimum().value_or(0.0);
       if (t.seed == 1) {
         std::lock_guard lock(log_mutex);
-        std::cerr << t.problem->label << " " << t.algorithm << " seed 1: "
-                  << values[i] - optimum[i] << " (" << seconds[i] << " s)\n";
+        std::cerr << t.problem->label << " " << t.algorithm << " seed 1: " << values[i] - optimum[i]
+                  << " (" << seconds[i] << " s)\n";
       }
     }
   };
@@ -291,10 +297,10 @@ int report_command(int argc, char** argv) {
   }
   // The pairs of the comparison: optbench name vs pagmo name.
   const std::vector<std::pair<std::string, std::string>> wanted = {
-      {"cmaes", "pagmo-cmaes"},  {"lshade", "pagmo-sade"}, {"lshade", "pagmo-de1220"},
-      {"jade", "pagmo-sade"},    {"jade", "pagmo-de1220"}, {"jde", "pagmo-sade"},
-      {"jde", "pagmo-de1220"},   {"de", "pagmo-de"},       {"ga", "pagmo-sga"},
-      {"pso", "pagmo-pso"},      {"abc", "pagmo-bee_colony"}};
+      {"cmaes", "pagmo-cmaes"}, {"lshade", "pagmo-sade"},   {"lshade", "pagmo-de1220"},
+      {"jade", "pagmo-sade"},   {"jade", "pagmo-de1220"},   {"jde", "pagmo-sade"},
+      {"jde", "pagmo-de1220"},  {"de", "pagmo-de"},         {"ga", "pagmo-sga"},
+      {"pso", "pagmo-pso"},     {"abc", "pagmo-bee_colony"}};
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const auto& p : wanted)
     if (algorithms_seen.count(p.first) && algorithms_seen.count(p.second)) pairs.push_back(p);
@@ -319,8 +325,10 @@ int report_command(int argc, char** argv) {
     }
   }
 
-  std::cout << "### Win / tie / loss (optbench vs pagmo2; Mann-Whitney, Holm per function, p < 0.05)\n\n";
-  std::cout << "| optbench | pagmo2 | classic-30 W/T/L | BBOB W/T/L | losses |\n|---|---|---|---|---|\n";
+  std::cout
+      << "### Win / tie / loss (optbench vs pagmo2; Mann-Whitney, Holm per function, p < 0.05)\n\n";
+  std::cout
+      << "| optbench | pagmo2 | classic-30 W/T/L | BBOB W/T/L | losses |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     std::map<std::string, std::array<int, 3>> wtl;
     std::string losses;
@@ -360,7 +368,8 @@ int report_command(int argc, char** argv) {
       std::cout << '\n';
     }
   }
-  std::cout << "\n### Wall seconds per algorithm, summed over its runs (two runs at a time on a shared machine; function cost included)\n\n| algorithm | s |\n|---|---|\n";
+  std::cout << "\n### Wall seconds per algorithm, summed over its runs (two runs at a time on a "
+               "shared machine; function cost included)\n\n| algorithm | s |\n|---|---|\n";
   for (const auto& a : columns) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1f", time_of[a]);

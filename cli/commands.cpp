@@ -1,4 +1,4 @@
-#include "optbench/cli/commands.hpp"
+#include "commands.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/file_io.hpp"
+#include "../core/file_io.hpp"
 
 namespace optbench::cli {
 namespace {
@@ -46,7 +46,8 @@ void add_problem_options(CLI::App* command, std::string& problem, std::string& p
   command->add_option("--problem-options", problem_options, "problem options as JSON");
 }
 
-CLI::App* add_command_group(CLI::App& app, const std::string& name, const std::string& description) {
+CLI::App* add_command_group(CLI::App& app, const std::string& name,
+                            const std::string& description) {
   CLI::App* group = add_subcommand_to(app, name, description);
   group->require_subcommand(1);
   return group;

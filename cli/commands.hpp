@@ -15,7 +15,7 @@
 namespace CLI {
 class App;
 class Validator;
-}
+}  // namespace CLI
 
 namespace optbench::cli {
 
@@ -36,7 +36,8 @@ using AddCommand = void (*)(CLI::App& app, Dispatch& dispatch);
 CLI::App* add_subcommand_to(CLI::App& parent, const std::string& name,
                             const std::string& description);
 template <class Options>
-std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent, const std::string& name,
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent,
+                                                           const std::string& name,
                                                            const std::string& description) {
   return {add_subcommand_to(parent, name, description), std::make_shared<Options>()};
 }
@@ -93,8 +94,8 @@ struct RegisterCommand {
 #define OPTBENCH_CLI_CONCAT2(a, b) a##b
 #define OPTBENCH_CLI_CONCAT(a, b) OPTBENCH_CLI_CONCAT2(a, b)
 // OPTBENCH_REGISTER_COMMAND("name", order, add_function) at namespace scope.
-#define OPTBENCH_REGISTER_COMMAND(name, order, add)                                  \
-  static const ::optbench::cli::RegisterCommand OPTBENCH_CLI_CONCAT(                 \
-      optbench_command_registration_, __LINE__) {                                    \
-    name, order, add                                                                 \
+#define OPTBENCH_REGISTER_COMMAND(name, order, add)                  \
+  static const ::optbench::cli::RegisterCommand OPTBENCH_CLI_CONCAT( \
+      optbench_command_registration_, __LINE__) {                    \
+    name, order, add                                                 \
   }

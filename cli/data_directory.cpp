@@ -1,4 +1,4 @@
-#include "optbench/cli/data_directory.hpp"
+#include "data_directory.hpp"
 
 #include <cstdlib>
 #include <system_error>

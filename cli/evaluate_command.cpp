@@ -12,13 +12,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/cli/commands.hpp"
-#include "optbench/control/controller_writers.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../control/controller_writers.hpp"
+#include "../core/errors.hpp"
+#include "../core/file_io.hpp"
+#include "../harness/json_io.hpp"
+#include "../harness/version.hpp"
+#include "../problems/registry.hpp"
+#include "commands.hpp"
 
 namespace optbench::cli {
 
@@ -85,8 +85,9 @@ int evaluate(const EvaluateOptions& o, nlohmann::json options) {
     if (!has_option(entry, "model"))
       throw ConfigError("--model: problem '" + o.problem + "' has no 'model' option");
     if (options.is_object() && options.contains("model"))
-      throw ConfigError("--model: give the model either as --model or as the 'model' problem "
-                        "option, not both");
+      throw ConfigError(
+          "--model: give the model either as --model or as the 'model' problem "
+          "option, not both");
     options["model"] = o.model;
   }
   const auto problem = entry.make(options);
@@ -134,13 +135,16 @@ int evaluate(const EvaluateOptions& o, nlohmann::json options) {
 
 void add_evaluate_command(CLI::App& app, Dispatch& dispatch) {
   const auto cmd_and_options = add_command<EvaluateOptions>(
-      app, "evaluate", "Evaluate one candidate: f and the problem's details (helicopter: the design)");
+      app, "evaluate",
+      "Evaluate one candidate: f and the problem's details (helicopter: the design)");
   CLI::App* const cmd = cmd_and_options.first;
   const auto opts = cmd_and_options.second;
-  add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (default helicopter)");
+  add_problem_options(cmd, opts->problem, opts->problem_options,
+                      "problem name (default helicopter)");
   auto* x_option = cmd->add_option("--x", opts->x, "decision vector, comma separated (z1,...,z8)");
-  auto* weights_option = cmd->add_option("--weights", opts->weights,
-                            "raw weights n (x = log10 n), for problems tuning weights 10^x (helicopter)");
+  auto* weights_option =
+      cmd->add_option("--weights", opts->weights,
+                      "raw weights n (x = log10 n), for problems tuning weights 10^x (helicopter)");
   x_option->excludes(weights_option);
   cmd->add_option("--model", opts->model, "model file: sets the problem's \"model\" option");
   cmd->add_option("--export", opts->export_file,

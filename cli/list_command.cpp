@@ -5,9 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/cli/commands.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "commands.hpp"
 
 namespace optbench::cli {
 namespace {
@@ -17,7 +17,9 @@ template <class Registry>
 nlohmann::json entries_json(const Registry& registry) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& e : registry.entries()) {
-    out.push_back({{"name", e.name}, {"summary", e.summary}, {"origin", e.origin},
+    out.push_back({{"name", e.name},
+                   {"summary", e.summary},
+                   {"origin", e.origin},
                    {"parameters", specs_to_json(e.parameters)}});
   }
   return out;
@@ -25,8 +27,9 @@ nlohmann::json entries_json(const Registry& registry) {
 }  // namespace
 
 void add_list_command(CLI::App& app, Dispatch& dispatch) {
-  auto* cmd = app.add_subcommand("list", "List every registered optimiser and problem with its "
-                                         "parameters and defaults");
+  auto* cmd = app.add_subcommand("list",
+                                 "List every registered optimiser and problem with its "
+                                 "parameters and defaults");
   auto as_json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *as_json, "print as JSON (format optbench-list/1)");
   on_chosen(cmd, dispatch, [as_json] {

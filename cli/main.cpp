@@ -5,17 +5,17 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/cli/commands.hpp"
-#include "optbench/harness/plugin.hpp"
-#include "optbench/harness/version.hpp"
+#include "../core/errors.hpp"
+#include "../harness/plugin.hpp"
+#include "../harness/version.hpp"
+#include "commands.hpp"
 
 namespace {
 
@@ -25,15 +25,17 @@ int with_stdout_checked(const std::string& program, int status) {
   std::cout.flush();
   const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
   if (!failed) return status;
-  std::cerr << program << ": failed: cannot write standard output: " << std::strerror(errno) << "\n";
+  std::cerr << program << ": failed: cannot write standard output: " << std::strerror(errno)
+            << "\n";
   return status != 0 ? status : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string program =
-      argc > 0 && argv[0][0] != '\0' ? std::filesystem::path(argv[0]).filename().string() : "optbench";
+  const std::string program = argc > 0 && argv[0][0] != '\0'
+                                  ? std::filesystem::path(argv[0]).filename().string()
+                                  : "optbench";
   CLI::App app{program + " " + optbench::version_string() +
                    ": benchmark optimisation algorithms in parallel",
                program};

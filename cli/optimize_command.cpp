@@ -9,18 +9,18 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/cli/commands.hpp"
-#include "optbench/core/observer.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/interrupt.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../core/errors.hpp"
+#include "../core/observer.hpp"
+#include "../harness/atomic_file.hpp"
+#include "../harness/convergence.hpp"
+#include "../harness/directory_lock.hpp"
+#include "../harness/interrupt.hpp"
+#include "../harness/json_io.hpp"
+#include "../harness/run_record.hpp"
+#include "../harness/version.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "commands.hpp"
 
 namespace optbench::cli {
 
@@ -36,7 +36,7 @@ struct OptimizeOptions {
   std::string iterations = "0";
   std::string target;
   std::string seed = "1";
-  std::string out;  // run file to write (the record format of `optbench run`)
+  std::string out;          // run file to write (the record format of `optbench run`)
   std::string export_file;  // --export: the best candidate's controller (.json, .m, .py)
 };
 // Stops the run at the next evaluation once SIGINT or SIGTERM arrived
@@ -69,11 +69,12 @@ class InterruptAndProgress final : public Observer {
 }  // namespace
 
 void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
-  const auto cmd_and_options =
-      add_command<OptimizeOptions>(app, "optimize", "One seeded run of one optimiser on one problem");
+  const auto cmd_and_options = add_command<OptimizeOptions>(
+      app, "optimize", "One seeded run of one optimiser on one problem");
   CLI::App* const cmd = cmd_and_options.first;
   const auto opts = cmd_and_options.second;
-  add_problem_options(cmd, opts->problem, opts->problem_options, "problem name (see `optbench list`)");
+  add_problem_options(cmd, opts->problem, opts->problem_options,
+                      "problem name (see `optbench list`)");
   cmd->add_option("--optimizer", opts->optimizer, "optimiser name (see `optbench list`)");
   cmd->add_option("--params", opts->optimizer_options, "optimiser parameters as JSON");
   cmd->add_option("--budget", opts->budget, "evaluation budget, 1 to 2^40 (as in suites)");
@@ -96,7 +97,8 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
     const std::uint64_t seed = parse_unsigned("--seed", opts->seed);
     const nlohmann::json problem_options =
         parse_json_text("--problem-options", opts->problem_options);
-    const nlohmann::json optimizer_parameters = parse_json_text("--params", opts->optimizer_options);
+    const nlohmann::json optimizer_parameters =
+        parse_json_text("--params", opts->optimizer_options);
     const auto problem = problem_registry().make(opts->problem, problem_options);
     const auto optimizer = optimizer_registry().make(opts->optimizer, optimizer_parameters);
     if (!opts->out.empty()) check_writable("--out", opts->out);  // before the work
@@ -122,19 +124,18 @@ void add_optimize_command(CLI::App& app, Dispatch& dispatch) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    nlohmann::json out{{"format", "optbench-optimize/1"},
-                       {"problem", problem->name()},
-                       {"problem_options", problem_options},
-                       {"budget", budget},
-                       {"iterations_limit", iterations > 0 ? nlohmann::json(iterations)
-                                                           : nlohmann::json()},
-                       {"target", termination.target ? nlohmann::json(*termination.target)
-                                                     : nlohmann::json()},
-                       {"optimizer", optimizer->name()},
-                       {"parameters", optimizer->parameters()},
-                       {"seed", seed},
-                       {"wall_seconds", seconds},
-                       {"build", build_info()}};
+    nlohmann::json out{
+        {"format", "optbench-optimize/1"},
+        {"problem", problem->name()},
+        {"problem_options", problem_options},
+        {"budget", budget},
+        {"iterations_limit", iterations > 0 ? nlohmann::json(iterations) : nlohmann::json()},
+        {"target", termination.target ? nlohmann::json(*termination.target) : nlohmann::json()},
+        {"optimizer", optimizer->name()},
+        {"parameters", optimizer->parameters()},
+        {"seed", seed},
+        {"wall_seconds", seconds},
+        {"build", build_info()}};
     out.update(run_result_to_json(r, problem->known_optimum()));
     std::string write_error;
     if (!opts->out.empty()) {

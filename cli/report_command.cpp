@@ -8,11 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "optbench/cli/commands.hpp"
-#include "optbench/cli/data_directory.hpp"
-#include "optbench/harness/export_coco.hpp"
-#include "optbench/harness/export_ioh.hpp"
-#include "optbench/harness/report.hpp"
+#include "../harness/export_coco.hpp"
+#include "../harness/export_ioh.hpp"
+#include "../harness/report.hpp"
+#include "commands.hpp"
+#include "data_directory.hpp"
 
 namespace optbench::cli {
 
@@ -26,8 +26,7 @@ bool tell_what_was_ignored(const std::vector<std::string>& ignored,
     std::cerr << "optbench: " << missing.size() << " expected runs have no usable file (e.g. "
               << missing.front() << ")\n";
   }
-  if (failed > 0)
-    std::cerr << "optbench: " << failed << " failed runs skipped (no result)\n";
+  if (failed > 0) std::cerr << "optbench: " << failed << " failed runs skipped (no result)\n";
   return ignored.empty() && missing.empty() && failed == 0;
 }
 
@@ -39,8 +38,9 @@ void add_export_command(CLI::App& app, Dispatch& dispatch) {
   auto format = std::make_shared<std::string>("csv");
   auto to = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
-      "export", "Write DIR/runs.csv, convergence.csv, iterations.csv and hits.csv from DIR/runs "
-                "(--format csv), or IOHprofiler (ioh) or COCO (coco) data folders");
+      "export",
+      "Write DIR/runs.csv, convergence.csv, iterations.csv and hits.csv from DIR/runs "
+      "(--format csv), or IOHprofiler (ioh) or COCO (coco) data folders");
   cmd->add_option("dir", *dir, "results directory of `optbench run`")->required();
   cmd->add_option("--format", *format, "csv, ioh (IOHanalyzer) or coco (cocopp)")
       ->check(CLI::IsMember({"csv", "ioh", "coco"}))
@@ -62,7 +62,8 @@ void add_export_command(CLI::App& app, Dispatch& dispatch) {
     }
     std::cerr << "optbench: exported " << n << " runs of " << results.expected << " expected to "
               << where << "\n";
-    const bool whole = tell_what_was_ignored(results.ignored, results.missing, results.failed.size());
+    const bool whole =
+        tell_what_was_ignored(results.ignored, results.missing, results.failed.size());
     return whole || *no_strict ? 0 : 1;
   });
 }
@@ -84,8 +85,9 @@ void add_report_command(CLI::App& app, Dispatch& dispatch) {
                 "exit 0 even when DIR does not hold exactly the run files its suite expects");
   cmd->add_option("--python", opts->report.python,
                   "Python interpreter with matplotlib (default /usr/bin/python3)");
-  cmd->add_option("--plot-script", opts->report.plot_script,
-                  "plotting script (default: share/optbench/scripts/report.py next to the executable)");
+  cmd->add_option(
+      "--plot-script", opts->report.plot_script,
+      "plotting script (default: share/optbench/scripts/report.py next to the executable)");
   on_chosen(cmd, dispatch, [opts] {
     opts->report.plots = !opts->no_plots;
     if (opts->report.plot_script.empty())

@@ -9,14 +9,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "optbench/cli/commands.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/mpi_launch.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../core/errors.hpp"
+#include "../harness/job_list.hpp"
+#include "../harness/mpi_launch.hpp"
+#include "../harness/runner.hpp"
+#include "../harness/suite.hpp"
+#include "commands.hpp"
 #ifdef OPTBENCH_HAVE_MPI
-#include "optbench/harness/mpi_backend.hpp"
+#include "../harness/mpi_backend.hpp"
 #endif
 
 namespace optbench::cli {
@@ -62,7 +62,8 @@ int report(const RunOptions& o, const RunnerSummary& s) {
 
 void add_run_command(CLI::App& app, Dispatch& dispatch) {
   const auto cmd_and_options = add_command<RunOptions>(
-      app, "run", "Run a benchmark suite (JSON file) and write one result file per run under DIR/runs/");
+      app, "run",
+      "Run a benchmark suite (JSON file) and write one result file per run under DIR/runs/");
   CLI::App* const cmd = cmd_and_options.first;
   const auto opts = cmd_and_options.second;
   cmd->add_option("suite", opts->suite, "suite file (see harness/README.md)")->required();
@@ -80,9 +81,10 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   cmd->add_option("--only", opts->only,
                   "run only PROBLEM, PROBLEM/OPTIMIZER or PROBLEM/OPTIMIZER/RUN (repeatable); "
                   "a single run gives the same result as within the whole suite");
-  CLI::Option* const shard = cmd->add_option("--shard", opts->shard,
-                  "I/N: run only shard I of N (1-based: 1..N, e.g. $SLURM_ARRAY_TASK_ID of "
-                  "--array=1-N); the N shards may write into one DIR at the same time");
+  CLI::Option* const shard =
+      cmd->add_option("--shard", opts->shard,
+                      "I/N: run only shard I of N (1-based: 1..N, e.g. $SLURM_ARRAY_TASK_ID of "
+                      "--array=1-N); the N shards may write into one DIR at the same time");
   cmd->add_flag("--rank0-idle", opts->rank0_idle,
                 "under MPI: rank 0 only hands out jobs and writes files (for many ranks)");
   on_chosen(cmd, dispatch, [opts, shard] {
@@ -101,9 +103,9 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
       if (m.rank != 0) return m.exit_code;
       if (!opts->quiet && m.worker_jobs > 0)
         std::cerr << "optbench: " << m.ranks << " MPI ranks; rank 0 per job from other ranks: "
-                  << static_cast<long>(m.rank0_message_us + 0.5)
-                  << " us receive + dispatch, " << static_cast<long>(m.rank0_write_us + 0.5)
-                  << " us atomic write (" << m.worker_jobs << " jobs)\n";
+                  << static_cast<long>(m.rank0_message_us + 0.5) << " us receive + dispatch, "
+                  << static_cast<long>(m.rank0_write_us + 0.5) << " us atomic write ("
+                  << m.worker_jobs << " jobs)\n";
       const int code = report(*opts, m.summary);
       return code != 0 ? code : m.exit_code;
 #else

@@ -12,10 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/cli/commands.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../core/errors.hpp"
+#include "../harness/job_list.hpp"
+#include "../harness/suite.hpp"
+#include "commands.hpp"
 
 namespace optbench::cli {
 
@@ -48,9 +48,10 @@ int show_status(const StatusOptions& o) {
   } catch (const ConfigError& e) {
     throw ConfigError(stored_path + ": " + e.what());
   }
-  std::printf("%s: suite '%s', %zu problems x %zu optimisers x %d runs = %zu runs\n",
-              o.dir.c_str(), suite.name.c_str(), suite.problems.size(), suite.optimizers.size(),
-              suite.runs, suite.problems.size() * suite.optimizers.size() * static_cast<std::size_t>(suite.runs));
+  std::printf(
+      "%s: suite '%s', %zu problems x %zu optimisers x %d runs = %zu runs\n", o.dir.c_str(),
+      suite.name.c_str(), suite.problems.size(), suite.optimizers.size(), suite.runs,
+      suite.problems.size() * suite.optimizers.size() * static_cast<std::size_t>(suite.runs));
   if (!o.suite.empty()) {
     const Suite given = load_suite_file(o.suite);
     const nlohmann::json canonical = suite_to_json(given);
@@ -61,8 +62,10 @@ int show_status(const StatusOptions& o) {
         check_suite_extends(stored, canonical);
         const std::size_t total =
             given.problems.size() * given.optimizers.size() * static_cast<std::size_t>(given.runs);
-        std::printf("suite file %s: grows this directory's suite to %zu runs (--resume runs the "
-                    "new ones, keeping every run file)\n", o.suite.c_str(), total);
+        std::printf(
+            "suite file %s: grows this directory's suite to %zu runs (--resume runs the "
+            "new ones, keeping every run file)\n",
+            o.suite.c_str(), total);
       } catch (const ConfigError& e) {
         std::printf("suite file %s: does not match: %s\n", o.suite.c_str(), e.what());
       }
@@ -82,13 +85,15 @@ int show_status(const StatusOptions& o) {
       continue;
     }
     std::printf("%-*s %9d %8d %7d %8d\n", static_cast<int>(width),
-                (p.problem + " / " + p.optimizer).c_str(), p.complete, p.missing, p.failed, p.invalid);
+                (p.problem + " / " + p.optimizer).c_str(), p.complete, p.missing, p.failed,
+                p.invalid);
   }
   std::printf("%-*s %9d %8d %7d %8d\n", static_cast<int>(width), "total", s.complete, s.missing,
               s.failed, s.invalid);
   if (hidden > 0)
-    std::printf("%zu of %zu problem x optimiser cells complete, not listed (--verbose lists them)\n",
-                hidden, s.pairs.size());
+    std::printf(
+        "%zu of %zu problem x optimiser cells complete, not listed (--verbose lists them)\n",
+        hidden, s.pairs.size());
   for (std::size_t i = 0; i < s.incomplete.size() && i < o.list; ++i)
     std::printf("  %s\n", s.incomplete[i].c_str());
   if (s.incomplete.size() > o.list)
@@ -97,8 +102,10 @@ int show_status(const StatusOptions& o) {
               s.stale_temporaries, s.live_temporaries);
   std::printf("writer: %s\n", s.writers.empty() ? "none running" : s.writers.c_str());
   if (s.complete < static_cast<int>(s.pairs.size()) * suite.runs)
-    std::printf("complete it with: optbench run SUITE --out %s --resume (with or without mpirun, "
-                "or with the same --shard I/N as before)\n", o.dir.c_str());
+    std::printf(
+        "complete it with: optbench run SUITE --out %s --resume (with or without mpirun, "
+        "or with the same --shard I/N as before)\n",
+        o.dir.c_str());
   return s.missing + s.failed + s.invalid == 0 ? 0 : 1;
 }
 }  // namespace

@@ -10,17 +10,17 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/cli/commands.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/interrupt.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/sysid/generator.hpp"
-#include "optbench/problems/sysid/identification.hpp"
-#include "optbench/problems/sysid/report.hpp"
+#include "../core/errors.hpp"
+#include "../core/optimizer.hpp"
+#include "../harness/atomic_file.hpp"
+#include "../harness/interrupt.hpp"
+#include "../harness/json_io.hpp"
+#include "../harness/version.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/sysid/generator.hpp"
+#include "../problems/sysid/identification.hpp"
+#include "../problems/sysid/report.hpp"
+#include "commands.hpp"
 
 namespace optbench::cli {
 
@@ -151,10 +151,10 @@ int run_identify(const IdentifyCliOptions& o) {
   check_interrupt();
   heli::Model model = report.model;
   model.name = "identified from " + o.records;
-  model.source = "optbench sysid identify (" + o.optimizer + " budget " +
-                 std::to_string(o.budget) + " on " + o.search_cost + ", LM on " + o.refine_cost +
-                 ", " + std::to_string(o.passes) + " smoothing passes, seed " +
-                 std::to_string(o.seed) + ")";
+  model.source = "optbench sysid identify (" + o.optimizer + " budget " + std::to_string(o.budget) +
+                 " on " + o.search_cost + ", LM on " + o.refine_cost + ", " +
+                 std::to_string(o.passes) + " smoothing passes, seed " + std::to_string(o.seed) +
+                 ")";
   const std::string from_prior = sysid::parameters_not_identified(options.stages);
   model.notes = sysid::identified_model_notes(from_prior, options.prior.name);
   // The identification is never thrown away: when the write fails after
@@ -182,7 +182,8 @@ int run_identify(const IdentifyCliOptions& o) {
                      {"stages", sysid::stages_report(report.stages)},
                      {"build", build_info()}};
   if (!o.true_model_file.empty())
-    out["versus_true_model"] = sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
+    out["versus_true_model"] =
+        sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
   if (!write_error.empty()) {
     out["model_file"] = nullptr;
     out["model"] = heli::model_to_json(model);
@@ -210,7 +211,8 @@ int run_validate(const ValidateOptions& o) {
   out["smoothing_passes"] = o.passes;
   out["build"] = build_info();
   if (!o.true_model_file.empty())
-    out["versus_true_model"] = sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
+    out["versus_true_model"] =
+        sysid::parameter_errors(model, heli::load_model_file(o.true_model_file));
   if (!o.trace_out.empty()) {
     check_interrupt();
     TextFile trace(o.trace_out);
@@ -266,7 +268,8 @@ std::pair<CLI::App*, std::shared_ptr<Options>> add_sysid_subcommand(
 
 // The options identify and validate share.
 void add_records_option(CLI::App* command, std::string& records) {
-  command->add_option("--records", records, "directory of *.csv or comma-separated files")->required();
+  command->add_option("--records", records, "directory of *.csv or comma-separated files")
+      ->required();
 }
 void add_true_model_option(CLI::App* command, std::string& file) {
   command->add_option("--true-model", file, "known true model: report relative errors");
@@ -281,8 +284,8 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   auto* sysid = add_command_group(app, "sysid", "System identification from hover flight records");
 
   const auto gen_and_options = add_sysid_subcommand(*sysid, dispatch, "generate",
-                                             "Simulate hover flight records from a model",
-                                             "no records written", run_generate);
+                                                    "Simulate hover flight records from a model",
+                                                    "no records written", run_generate);
   CLI::App* const gen = gen_and_options.first;
   const auto g = gen_and_options.second;
   gen->add_option("--model", g->model_file, "heli model file (default: built-in Mettler R-50)");
@@ -297,8 +300,8 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   gen->add_option("--rate", g->generator.rate, "sample rate in Hz");
 
   const auto id_and_options = add_sysid_subcommand(*sysid, dispatch, "identify",
-                                             "Identify the model's parameters from records",
-                                             "no model written", run_identify);
+                                                   "Identify the model's parameters from records",
+                                                   "no model written", run_identify);
   CLI::App* const id = id_and_options.first;
   const auto i = id_and_options.second;
   add_records_option(id, i->records);
@@ -315,17 +318,19 @@ void add_sysid_command(CLI::App& app, Dispatch& dispatch) {
   add_passes_option(id, i->passes);
   id->add_option("--search-cost", i->search_cost, "oe or pem, for the global search");
   id->add_option("--refine-cost", i->refine_cost, "oe or pem, for Levenberg-Marquardt");
-  id->add_option("--lm-iterations", i->lm_iterations, "LM iteration limit")->check(CLI::Range(0, 10000));
+  id->add_option("--lm-iterations", i->lm_iterations, "LM iteration limit")
+      ->check(CLI::Range(0, 10000));
 
-  const auto val_and_options = add_sysid_subcommand(*sysid, dispatch, "validate",
-                                             "Fit of a model's simulated responses to records",
-                                             "no result printed", run_validate);
+  const auto val_and_options = add_sysid_subcommand(
+      *sysid, dispatch, "validate", "Fit of a model's simulated responses to records",
+      "no result printed", run_validate);
   CLI::App* const val = val_and_options.first;
   const auto v = val_and_options.second;
   val->add_option("--model", v->model_file, "heli model file")->required();
   add_records_option(val, v->records);
   add_true_model_option(val, v->true_model_file);
-  val->add_option("--trace-out", v->trace_out, "CSV of measured vs model phi, theta, r (first record)")
+  val->add_option("--trace-out", v->trace_out,
+                  "CSV of measured vs model phi, theta, r (first record)")
       ->check(output_name());
   add_passes_option(val, v->passes);
 }

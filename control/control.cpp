@@ -1,4 +1,4 @@
-#include "optbench/control/control.hpp"
+#include "control.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,8 +7,8 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/control/kernels.hpp"
-#include "optbench/control/margins.hpp"
+#include "kernels.hpp"
+#include "margins.hpp"
 
 namespace optbench::control {
 
@@ -125,8 +125,8 @@ CareSolution solve_care(const Matrix& a, const Matrix& b, const Matrix& q, const
   require_shapes(a, b, q, r);
   CareSolution out;
   Matrix g;
-  const auto status = kernels::care_sign_function<Dyn, Dyn>(a, b, q, r, out.P, g,
-                                                           out.sign_iterations);
+  const auto status =
+      kernels::care_sign_function<Dyn, Dyn>(a, b, q, r, out.P, g, out.sign_iterations);
   if (status != kernels::CareStatus::ok)
     throw RiccatiError(failure_of(status), "Riccati equation: " + to_string(failure_of(status)));
   out.relative_residual = kernels::care_relative_residual<Dyn>(a, g, q, out.P);
@@ -148,9 +148,9 @@ CareSolution solve_care(const Matrix& a, const Matrix& b, const Matrix& q, const
                        "Riccati equation: solution is not stabilising (max Re eig(A - G P) = " +
                            std::to_string(out.closed_loop_max_real) + ")");
   if (!(out.relative_residual <= care_accept_below))
-    throw RiccatiError(RiccatiFailure::inaccurate,
-                       "Riccati equation: relative residual " +
-                           std::to_string(out.relative_residual) + " after refinement");
+    throw RiccatiError(RiccatiFailure::inaccurate, "Riccati equation: relative residual " +
+                                                       std::to_string(out.relative_residual) +
+                                                       " after refinement");
   return out;
 }
 
@@ -189,8 +189,8 @@ Matrix solve_lyapunov(const Matrix& a, const Matrix& w) {
       const Eigen::Index row = block_start[ib], p = block_start[ib + 1] - row;
       Matrix c = rhs.middleRows(row, p);
       if (row > 0) c.noalias() -= t.block(0, row, row, p).transpose() * y.block(0, col, row, q);
-      y.block(row, col, p, q) = solve_small_sylvester(t.block(row, row, p, p),
-                                                      t.block(col, col, q, q), c, scale);
+      y.block(row, col, p, q) =
+          solve_small_sylvester(t.block(row, row, p, p), t.block(col, col, q, q), c, scale);
     }
   }
   Matrix x = u * y * u.transpose();
@@ -228,8 +228,8 @@ Estimator kalman_gain(const Matrix& a, const Matrix& c, const Matrix& g, const M
   // Duality: the filter Riccati equation is the regulator one for (A', C').
   Estimator out;
   const Matrix process = g * q_noise * g.transpose();
-  out.riccati = solve_care(a.transpose(), c.transpose(), 0.5 * (process + process.transpose()),
-                           r_noise);
+  out.riccati =
+      solve_care(a.transpose(), c.transpose(), 0.5 * (process + process.transpose()), r_noise);
   out.L = r_noise.llt().solve(c * out.riccati.P).transpose();
   return out;
 }
@@ -257,8 +257,7 @@ DiscreteSystem c2d_zoh(const Matrix& a, const Matrix& b, double dt) {
     return {};
   };
   for (const auto& bad : {first_non_finite(a, "A"), first_non_finite(b, "B")})
-    if (!bad.empty())
-      throw NumericalError("c2d_zoh: " + bad + " is not finite; cannot discretise");
+    if (!bad.empty()) throw NumericalError("c2d_zoh: " + bad + " is not finite; cannot discretise");
   Matrix block = Matrix::Zero(n + m, n + m);
   block.topLeftCorner(n, n) = a * dt;
   block.topRightCorner(n, m) = b * dt;

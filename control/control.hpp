@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "optbench/core/errors.hpp"
+#include "../core/errors.hpp"
 
 namespace optbench::control {
 
@@ -40,11 +40,11 @@ class RiccatiError : public NumericalError {
 };
 
 struct CareSolution {
-  Matrix P;                        // stabilising solution, symmetric
-  double relative_residual = 0.0;  // ||A'P+PA-PGP+Q||_F / (2||A'P||_F+||PGP||_F+||Q||_F)
+  Matrix P;                           // stabilising solution, symmetric
+  double relative_residual = 0.0;     // ||A'P+PA-PGP+Q||_F / (2||A'P||_F+||PGP||_F+||Q||_F)
   double closed_loop_max_real = 0.0;  // max Re eig(A - G P) < 0
   int sign_iterations = 0;
-  int refinement_steps = 0;        // Newton-Kleinman steps taken after the sign function
+  int refinement_steps = 0;  // Newton-Kleinman steps taken after the sign function
 };
 
 // Relative residual level above which a Newton-Kleinman step is taken, and

@@ -1,4 +1,4 @@
-#include "optbench/control/controller_json.hpp"
+#include "controller_json.hpp"
 
 #include <cmath>
 

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/margins.hpp"
-#include "optbench/control/step_info.hpp"
+#include "margins.hpp"
+#include "step_info.hpp"
 
 namespace optbench::control {
 

@@ -1,4 +1,4 @@
-#include "optbench/control/controller_writers.hpp"
+#include "controller_writers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
+#include "../core/errors.hpp"
 
 namespace optbench::control {
 
@@ -31,8 +31,9 @@ std::ostringstream script_start(const json& controller, const char* comment) {
   out << comment << " Controller exported by optbench (" << controller.value("format", "") << ")\n"
       << comment << " " << controller.value("structure", "") << "\n";
   if (controller.contains("conventions"))
-    out << comment << " Integrator sign: "
-        << controller.at("conventions").value("integrator", std::string()) << "\n";
+    out << comment
+        << " Integrator sign: " << controller.at("conventions").value("integrator", std::string())
+        << "\n";
   return out;
 }
 
@@ -110,12 +111,15 @@ std::string python_value(const json& value, int indent = 0) {
     for (std::size_t i = 0; i < value.size(); ++i)
       out << (i ? "," : "") << (flat ? (i ? " " : "") : "\n" + pad)
           << python_value(value[i], indent + 4);
-    out << (flat || value.empty() ? "]" : "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]");
+    out << (flat || value.empty()
+                ? "]"
+                : "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]");
   } else {
     out << "{";
     std::size_t i = 0;
     for (const auto& [key, v] : value.items())
-      out << (i++ ? "," : "") << "\n" << pad << json(key).dump() << ": " << python_value(v, indent + 4);
+      out << (i++ ? "," : "") << "\n"
+          << pad << json(key).dump() << ": " << python_value(v, indent + 4);
     out << (value.empty() ? "}" : "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}");
   }
   return out.str();
@@ -125,7 +129,8 @@ std::string python_value(const json& value, int indent = 0) {
 
 std::string controller_to_matlab(const json& controller) {
   std::ostringstream out = script_start(controller, "%");
-  out << "% Fields: ctrl.<matrix> (names in ctrl.names.<matrix>), ctrl.weights, ctrl.step_info(k),\n"
+  out << "% Fields: ctrl.<matrix> (names in ctrl.names.<matrix>), ctrl.weights, "
+         "ctrl.step_info(k),\n"
       << "% ctrl.margins(k), ctrl.conventions; [] where the JSON export has null.\n"
       << "ctrl = struct();\n";
   const json& matrices = controller.at("matrices");

@@ -56,7 +56,8 @@ void classical_margins(const std::vector<double>& grid, const std::vector<std::c
   for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
     const std::complex<double> l0 = l[k], l1 = l[k + 1];
     if ((std::abs(l0) < 1.0) != (std::abs(l1) < 1.0)) {
-      const double x = root([&](double y) { return std::abs(loop(y)) - 1.0; }, grid[k], grid[k + 1]);
+      const double x =
+          root([&](double y) { return std::abs(loop(y)) - 1.0; }, grid[k], grid[k + 1]);
       const double pm = 180.0 - std::abs(std::arg(loop(x))) * 180.0 / M_PI;
       if (pm < m.phase_margin_deg) {
         m.phase_margin_deg = pm;

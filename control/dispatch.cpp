@@ -2,7 +2,7 @@
 // AVX2 + FMA versions compiled with target attributes, whatever the build's
 // instruction-set level, in an anonymous namespace (internal linkage), and
 // only intrinsics and scalar arithmetic inside them (the header says why).
-#include "optbench/control/dispatch.hpp"
+#include "dispatch.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define OPTBENCH_DISPATCH_X86 1
@@ -22,7 +22,7 @@ namespace {
 // The AVX-512 builds' inline kernel, the same source (small_gemm_avx512.inc).
 namespace dispatched_avx512 {
 #define OPTBENCH_KERNEL_TARGET OPTBENCH_AVX512
-#include "optbench/control/small_gemm_avx512.inc"
+#include "small_gemm_avx512.inc"
 #undef OPTBENCH_KERNEL_TARGET
 }  // namespace dispatched_avx512
 
@@ -53,8 +53,7 @@ OPTBENCH_AVX2 inline void panel_avx2(const double* a, long lda, const double* b,
 
 template <int V>
 OPTBENCH_AVX2 inline void row_panel_avx2(const double* a, long lda, const double* b, long ldb,
-                                         int depth, double* c, long ldc, int cols,
-                                         __m256i tail) {
+                                         int depth, double* c, long ldc, int cols, __m256i tail) {
   int j = 0;
   for (; j + 4 <= cols; j += 4)
     panel_avx2<V, 4>(a, lda, b + j * ldb, ldb, depth, c + j * ldc, ldc, tail);
@@ -72,8 +71,8 @@ OPTBENCH_AVX2 void small_gemm_avx2(int rows, int depth, int cols, const double* 
     const int here = rows - i < 12 ? rows - i : 12;
     const int vectors = (here + 3) / 4;
     const int last = here - 4 * (vectors - 1);
-    const __m256i tail = _mm256_set_epi64x(last > 3 ? -1 : 0, last > 2 ? -1 : 0,
-                                           last > 1 ? -1 : 0, -1);
+    const __m256i tail =
+        _mm256_set_epi64x(last > 3 ? -1 : 0, last > 2 ? -1 : 0, last > 1 ? -1 : 0, -1);
     switch (vectors) {
       case 3: row_panel_avx2<3>(a + i, lda, b, ldb, depth, c + i, ldc, cols, tail); break;
       case 2: row_panel_avx2<2>(a + i, lda, b, ldb, depth, c + i, ldc, cols, tail); break;
@@ -138,10 +137,10 @@ OPTBENCH_AVX512 void gram_avx512(int depth, int n, const double* a, long lda, do
 OPTBENCH_AVX2 void gram_avx2(int depth, int n, const double* a, long lda, double* g, long ldg) {
   const int chunks = (depth + 7) / 8;
   const int last = depth - 8 * (chunks - 1);
-  const __m256i low = _mm256_set_epi64x(last > 3 ? -1 : 0, last > 2 ? -1 : 0,
-                                        last > 1 ? -1 : 0, -1);
-  const __m256i high = _mm256_set_epi64x(last > 7 ? -1 : 0, last > 6 ? -1 : 0,
-                                         last > 5 ? -1 : 0, last > 4 ? -1 : 0);
+  const __m256i low =
+      _mm256_set_epi64x(last > 3 ? -1 : 0, last > 2 ? -1 : 0, last > 1 ? -1 : 0, -1);
+  const __m256i high =
+      _mm256_set_epi64x(last > 7 ? -1 : 0, last > 6 ? -1 : 0, last > 5 ? -1 : 0, last > 4 ? -1 : 0);
   const __m256i all = _mm256_set1_epi64x(-1);
   for (int i = 0; i < n; ++i) {
     const double* ci = a + i * lda;
@@ -179,7 +178,8 @@ OPTBENCH_AVX2 void gram_avx2(int depth, int n, const double* a, long lda, double
         alignas(32) double lo[4], hi[4];
         _mm256_store_pd(lo, _mm256_add_pd(even_lo[q], odd_lo[q]));
         _mm256_store_pd(hi, _mm256_add_pd(even_hi[q], odd_hi[q]));
-        const double dot = ((lo[0] + lo[1]) + (lo[2] + lo[3])) + ((hi[0] + hi[1]) + (hi[2] + hi[3]));
+        const double dot =
+            ((lo[0] + lo[1]) + (lo[2] + lo[3])) + ((hi[0] + hi[1]) + (hi[2] + hi[3]));
         g[(j + q) * ldg + i] = dot;
         g[i * ldg + j + q] = dot;
       }
@@ -316,7 +316,8 @@ KernelSet widest_set() {
 bool processor_runs(KernelSet set) {
   switch (set) {
     case KernelSet::avx512: return __builtin_cpu_supports("avx512f");
-    case KernelSet::avx2_fma: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case KernelSet::avx2_fma:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case KernelSet::portable: return true;
   }
   return false;
@@ -331,8 +332,10 @@ bool small_gemm_with(KernelSet set, int rows, int depth, int cols, const double*
                      const double* b, long ldb, double* c, long ldc) {
   if (set == KernelSet::portable || (set != processor_kernels() && !processor_runs(set)))
     return false;
-  if (set == KernelSet::avx512) small_gemm_avx512(rows, depth, cols, a, lda, b, ldb, c, ldc);
-  else small_gemm_avx2(rows, depth, cols, a, lda, b, ldb, c, ldc);
+  if (set == KernelSet::avx512)
+    small_gemm_avx512(rows, depth, cols, a, lda, b, ldb, c, ldc);
+  else
+    small_gemm_avx2(rows, depth, cols, a, lda, b, ldb, c, ldc);
   return true;
 }
 
@@ -340,8 +343,10 @@ bool gram_with(KernelSet set, int depth, int n, const double* a, long lda, doubl
   if (set == KernelSet::portable || (set != processor_kernels() && !processor_runs(set)) ||
       depth < 1)
     return false;
-  if (set == KernelSet::avx512) gram_avx512(depth, n, a, lda, g, ldg);
-  else gram_avx2(depth, n, a, lda, g, ldg);
+  if (set == KernelSet::avx512)
+    gram_avx512(depth, n, a, lda, g, ldg);
+  else
+    gram_avx2(depth, n, a, lda, g, ldg);
   return true;
 }
 
@@ -351,10 +356,14 @@ Dispatched gauss_jordan_padded_with(KernelSet set, double* a, int rows, int n, d
     return Dispatched::unavailable;
   const bool wide = set == KernelSet::avx512;
   switch (rows / 8) {
-    case 1: return wide ? gauss_jordan_avx512<1>(a, n, largest) : gauss_jordan_avx2<1>(a, n, largest);
-    case 2: return wide ? gauss_jordan_avx512<2>(a, n, largest) : gauss_jordan_avx2<2>(a, n, largest);
-    case 3: return wide ? gauss_jordan_avx512<3>(a, n, largest) : gauss_jordan_avx2<3>(a, n, largest);
-    case 4: return wide ? gauss_jordan_avx512<4>(a, n, largest) : gauss_jordan_avx2<4>(a, n, largest);
+    case 1:
+      return wide ? gauss_jordan_avx512<1>(a, n, largest) : gauss_jordan_avx2<1>(a, n, largest);
+    case 2:
+      return wide ? gauss_jordan_avx512<2>(a, n, largest) : gauss_jordan_avx2<2>(a, n, largest);
+    case 3:
+      return wide ? gauss_jordan_avx512<3>(a, n, largest) : gauss_jordan_avx2<3>(a, n, largest);
+    case 4:
+      return wide ? gauss_jordan_avx512<4>(a, n, largest) : gauss_jordan_avx2<4>(a, n, largest);
     default: return Dispatched::unavailable;
   }
 }

@@ -12,7 +12,7 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/control/small_gemm.hpp"
+#include "small_gemm.hpp"
 
 namespace optbench::control::kernels {
 
@@ -20,11 +20,11 @@ namespace optbench::control::kernels {
 enum class CareStatus {
   ok,
   weight_not_positive_definite,  // R is not symmetric positive definite
-  singular_iterate,              // a sign-function iterate is singular: eigenvalue on the imaginary axis
-  not_converged,                 // the sign iteration did not settle (eigenvalues near the axis)
-  ill_conditioned_subspace,      // [W12; W22+I] rank deficient: no stabilising solution
-  non_finite,                    // overflow somewhere
-  not_stabilising                // A - G P has an eigenvalue with real part >= 0
+  singular_iterate,  // a sign-function iterate is singular: eigenvalue on the imaginary axis
+  not_converged,     // the sign iteration did not settle (eigenvalues near the axis)
+  ill_conditioned_subspace,  // [W12; W22+I] rank deficient: no stabilising solution
+  non_finite,                // overflow somewhere
+  not_stabilising            // A - G P has an eigenvalue with real part >= 0
 };
 
 inline constexpr int twice(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : 2 * n; }
@@ -44,7 +44,8 @@ bool all_finite(const Eigen::PlainObjectBase<Derived>& a) {
   const double* x = a.data();
   std::uint64_t not_finite = 0;
   for (Eigen::Index i = 0; i < a.size(); ++i)
-    not_finite |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>(x[i]) & exponent) == exponent);
+    not_finite |=
+        static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>(x[i]) & exponent) == exponent);
   return not_finite == 0;
 }
 
@@ -252,8 +253,7 @@ Eigen::Matrix<double, N, M> solve_general(const Eigen::Matrix<double, N, N>& a,
 template <int Rows, int N, int M>
 bool least_squares_colpiv(Eigen::Matrix<double, Rows, N> a, Eigen::Matrix<double, Rows, M> b,
                           double threshold, Eigen::Matrix<double, N, M>& x) {
-  static_assert(Rows != Eigen::Dynamic && N != Eigen::Dynamic && M != Eigen::Dynamic &&
-                    Rows >= N,
+  static_assert(Rows != Eigen::Dynamic && N != Eigen::Dynamic && M != Eigen::Dynamic && Rows >= N,
                 "fixed sizes");
   using Column = Eigen::Matrix<double, Rows, 1>;
   int column_at[N];  // column_at[k]: the column of A moved to position k
@@ -316,9 +316,9 @@ template <int N, int M>
 CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
                               const Eigen::Matrix<double, N, M>& b,
                               const Eigen::Matrix<double, N, N>& q,
-                              const Eigen::Matrix<double, M, M>& r,
-                              Eigen::Matrix<double, N, N>& p, Eigen::Matrix<double, N, N>& g_out,
-                              int& iterations, const SignIterationSettings& settings = {}) {
+                              const Eigen::Matrix<double, M, M>& r, Eigen::Matrix<double, N, N>& p,
+                              Eigen::Matrix<double, N, N>& g_out, int& iterations,
+                              const SignIterationSettings& settings = {}) {
   constexpr int H = twice(N);
   using Mat = Eigen::Matrix<double, N, N>;
   using HMat = Eigen::Matrix<double, H, H>;
@@ -357,8 +357,10 @@ CareStatus care_sign_function(const Eigen::Matrix<double, N, N>& a,
     double log_abs_det = 0.0;
     *next = *current;
     bool inverted;
-    if constexpr (Rows == Eigen::Dynamic) inverted = gauss_jordan_inverse<H>(*next, log_abs_det);
-    else inverted = gauss_jordan_inverse_padded<Rows, H>(*next, log_abs_det, scaling);
+    if constexpr (Rows == Eigen::Dynamic)
+      inverted = gauss_jordan_inverse<H>(*next, log_abs_det);
+    else
+      inverted = gauss_jordan_inverse_padded<Rows, H>(*next, log_abs_det, scaling);
     if (!inverted) return CareStatus::singular_iterate;
     const double c = scaling ? std::exp(-log_abs_det / static_cast<double>(2 * n)) : 1.0;
     // One pass over the columns: Z_{k+1} = (Z_k^-1 / c + c Z_k) / 2 in place
@@ -725,11 +727,20 @@ Eigen::Matrix<double, N, N> expm(const Eigen::Matrix<double, N, N>& a) {
   static constexpr double b9[] = {17643225600.0, 8821612800.0, 2075673600.0, 302702400.0,
                                   30270240.0,    2162160.0,    110880.0,     3960.0,
                                   90.0,          1.0};
-  static constexpr double b13[] = {64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
-                                   1187353796428800.0,  129060195264000.0,   10559470521600.0,
-                                   670442572800.0,      33522128640.0,       1323241920.0,
-                                   40840800.0,          960960.0,            16380.0,
-                                   182.0,               1.0};
+  static constexpr double b13[] = {64764752532480000.0,
+                                   32382376266240000.0,
+                                   7771770303897600.0,
+                                   1187353796428800.0,
+                                   129060195264000.0,
+                                   10559470521600.0,
+                                   670442572800.0,
+                                   33522128640.0,
+                                   1323241920.0,
+                                   40840800.0,
+                                   960960.0,
+                                   16380.0,
+                                   182.0,
+                                   1.0};
   if (norm <= 1.495585217958292e-2) return pade_low(b3, 3, a);
   if (norm <= 2.539398330063230e-1) return pade_low(b5, 5, a);
   if (norm <= 9.504178996162932e-1) return pade_low(b7, 7, a);

@@ -1,4 +1,4 @@
-#include "optbench/control/margins.hpp"
+#include "margins.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "optbench/control/crossings.hpp"
+#include "crossings.hpp"
 
 namespace optbench::control {
 
@@ -135,7 +135,8 @@ LoopMargins margins_of(const std::vector<double>& grid, const std::vector<cd>& s
       peak = d[k];
       peak_at = std::pow(10.0, grid[k]);
     }
-    const auto [x, v] = golden_max(dist, grid[k == 0 ? 0 : k - 1], grid[k + 1 == n ? n - 1 : k + 1]);
+    const auto [x, v] =
+        golden_max(dist, grid[k == 0 ? 0 : k - 1], grid[k + 1 == n ? n - 1 : k + 1]);
     if (v > peak) {
       peak = v;
       peak_at = std::pow(10.0, x);
@@ -202,8 +203,8 @@ double LoopMargins::gain_lower_db() const {
 std::vector<LoopMargins> loop_at_a_time_margins(const Matrix& a_closed, const Matrix& b,
                                                 const Matrix& c, const MarginGrid& grid) {
   if (b.cols() != c.rows())
-    throw ConfigError("loop-at-a-time margins: B has " + std::to_string(b.cols()) +
-                      " inputs, C " + std::to_string(c.rows()) + " outputs (must be equal)");
+    throw ConfigError("loop-at-a-time margins: B has " + std::to_string(b.cols()) + " inputs, C " +
+                      std::to_string(c.rows()) + " outputs (must be equal)");
   const FrequencyResponse g(a_closed, b, c);
   const std::vector<double> x = log_grid(grid);
   const auto channels = static_cast<std::size_t>(b.cols());
@@ -219,12 +220,14 @@ std::vector<LoopMargins> loop_at_a_time_margins(const Matrix& a_closed, const Ma
   out.reserve(channels);
   for (std::size_t i = 0; i < channels; ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
-    out.push_back(margins_of(x, s[i], [&](double y) { return 1.0 + g.entry(std::pow(10.0, y), ii, ii); }));
+    out.push_back(
+        margins_of(x, s[i], [&](double y) { return 1.0 + g.entry(std::pow(10.0, y), ii, ii); }));
   }
   return out;
 }
 
-LoopMargins siso_margins(const Matrix& a, const Matrix& b, const Matrix& c, const MarginGrid& grid) {
+LoopMargins siso_margins(const Matrix& a, const Matrix& b, const Matrix& c,
+                         const MarginGrid& grid) {
   if (b.cols() != 1 || c.rows() != 1)
     throw ConfigError("siso margins: need one input and one output (B has " +
                       std::to_string(b.cols()) + " columns, C " + std::to_string(c.rows()) +

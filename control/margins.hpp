@@ -43,7 +43,7 @@
 #include <complex>
 #include <vector>
 
-#include "optbench/control/control.hpp"
+#include "control.hpp"
 
 namespace optbench::control {
 
@@ -86,8 +86,8 @@ struct LoopMargins {
 };
 
 struct MarginGrid {
-  double log10_lo = -4, log10_hi = 5;  // rad/s
-  int points = 3000;                   // log-spaced, >= 2
+  double log10_lo = -4, log10_hi = 5;     // rad/s
+  int points = 3000;                      // log-spaced, >= 2
   std::vector<double> extra_frequencies;  // rad/s, added to the grid (e.g. mode frequencies)
 };
 

@@ -18,7 +18,7 @@
 // then small_gemm returns false and the caller keeps Eigen's product.
 //
 // Only intrinsics, no Eigen: the header may be included next to Eigen code.
-#include "optbench/control/dispatch.hpp"
+#include "dispatch.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -31,7 +31,7 @@ inline constexpr bool small_gemm_inline = true;
 
 namespace small_gemm_impl {
 #define OPTBENCH_KERNEL_TARGET
-#include "optbench/control/small_gemm_avx512.inc"
+#include "small_gemm_avx512.inc"
 #undef OPTBENCH_KERNEL_TARGET
 }  // namespace small_gemm_impl
 

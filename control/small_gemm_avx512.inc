@@ -60,9 +60,9 @@ OPTBENCH_KERNEL_TARGET inline void row_panel_avx512(const double* a, long lda, c
 
 // C (rows x cols) = A (rows x depth) B (depth x cols), column-major with
 // leading dimensions. C must not overlap A or B.
-OPTBENCH_KERNEL_TARGET inline void small_gemm_avx512(int rows, int depth, int cols,
-                                                     const double* a, long lda, const double* b,
-                                                     long ldb, double* c, long ldc) {
+OPTBENCH_KERNEL_TARGET inline void small_gemm_avx512(int rows, int depth, int cols, const double* a,
+                                                     long lda, const double* b, long ldb, double* c,
+                                                     long ldc) {
   for (int i = 0; i < rows; i += 24) {
     const int here = rows - i < 24 ? rows - i : 24;
     const int vectors = (here + 7) / 8;

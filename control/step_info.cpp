@@ -1,4 +1,4 @@
-#include "optbench/control/step_info.hpp"
+#include "step_info.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,7 +15,7 @@
 #include <array>
 #include <utility>
 
-#include "optbench/control/control.hpp"
+#include "control.hpp"
 
 namespace optbench::control {
 
@@ -26,8 +26,7 @@ struct StepInfo {
 
 // y(k dt), k = 0 .. y.size()-1.
 StepInfo step_info(const Vector& y, double dt, double steady_state,
-                   double settling_threshold = 0.02, double rise_low = 0.1,
-                   double rise_high = 0.9);
+                   double settling_threshold = 0.02, double rise_low = 0.1, double rise_high = 0.9);
 
 // The metrics under python-control's names, in its order, for writers.
 std::array<std::pair<const char*, double>, 9> step_info_fields(const StepInfo& s);

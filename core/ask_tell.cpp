@@ -1,10 +1,10 @@
-#include "optbench/core/ask_tell.hpp"
+#include "ask_tell.hpp"
 
 #include <limits>
 #include <utility>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/observer.hpp"
+#include "errors.hpp"
+#include "observer.hpp"
 
 namespace optbench {
 
@@ -145,9 +145,8 @@ void AskTell::tell(const Eigen::VectorXd& values) {
   // Wait until the worker has taken the values and either asks again or ends,
   // so that done() right after tell() is accurate.
   std::unique_lock lock(shared_->mutex);
-  shared_->changed.wait(lock, [&] {
-    return shared_->finished || (shared_->has_batch && !shared_->has_values);
-  });
+  shared_->changed.wait(
+      lock, [&] { return shared_->finished || (shared_->has_batch && !shared_->has_values); });
 }
 
 bool AskTell::done() {

@@ -33,9 +33,9 @@
 #include <string>
 #include <thread>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/core/termination.hpp"
+#include "optimizer.hpp"
+#include "problem.hpp"
+#include "termination.hpp"
 
 namespace optbench {
 
@@ -43,8 +43,8 @@ class AskTell {
  public:
   // The optimiser must outlive this object. `name` is what the handed-over
   // problem reports (e.g. in messages).
-  AskTell(const Optimizer& optimizer, Bounds bounds, Termination termination,
-          std::uint64_t seed, std::string name = "ask-tell");
+  AskTell(const Optimizer& optimizer, Bounds bounds, Termination termination, std::uint64_t seed,
+          std::string name = "ask-tell");
   ~AskTell();
   AskTell(const AskTell&) = delete;
   AskTell& operator=(const AskTell&) = delete;

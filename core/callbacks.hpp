@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "optbench/core/observer.hpp"
+#include "observer.hpp"
 
 namespace optbench {
 

@@ -1,4 +1,4 @@
-#include "optbench/core/evaluator.hpp"
+#include "evaluator.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -13,7 +13,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "optbench/core/errors.hpp"
+#include "errors.hpp"
 
 namespace optbench {
 
@@ -88,9 +88,8 @@ void evaluate_guarded(Eigen::Index i, Eigen::VectorXd& values, FailureNote& fail
 }
 }  // namespace
 
-void Evaluator::evaluate_range(const Population& candidates, Eigen::Index first,
-                               Eigen::Index count, Eigen::VectorXd& values,
-                               FailureNote& failures) const {
+void Evaluator::evaluate_range(const Population& candidates, Eigen::Index first, Eigen::Index count,
+                               Eigen::VectorXd& values, FailureNote& failures) const {
   if (options_.max_evaluation_seconds > 0.0) {
     evaluate_range_timed(candidates, first, count, values, failures);
     return;
@@ -136,8 +135,7 @@ Eigen::Index Evaluator::evaluate(const Population& candidates, Eigen::VectorXd& 
   FailureNote failures;
   compute_values(candidates, n, values, failures);
   record_values(candidates, n, values, failures);
-  for (Eigen::Index i = n; i < requested; ++i)
-    values(i) = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = n; i < requested; ++i) values(i) = std::numeric_limits<double>::infinity();
   return n;
 }
 
@@ -187,8 +185,8 @@ void Evaluator::compute_values(const Population& candidates, Eigen::Index n,
 
 // Bookkeeping and observers, in candidate order on this thread: failures are
 // counted by cause and replaced by the penalty, the best-so-far is updated.
-void Evaluator::record_values(const Population& candidates, Eigen::Index n,
-                              Eigen::VectorXd& values, FailureNote& failures) {
+void Evaluator::record_values(const Population& candidates, Eigen::Index n, Eigen::VectorXd& values,
+                              FailureNote& failures) {
   std::sort(failures.noted.begin(), failures.noted.end());
   auto next_noted = failures.noted.cbegin();
   for (Eigen::Index i = 0; i < n; ++i) {

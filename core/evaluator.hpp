@@ -8,9 +8,9 @@
 #include <span>
 #include <string>
 
-#include "optbench/core/observer.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/core/termination.hpp"
+#include "observer.hpp"
+#include "problem.hpp"
+#include "termination.hpp"
 
 namespace optbench {
 

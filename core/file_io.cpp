@@ -1,4 +1,4 @@
-#include "optbench/core/file_io.hpp"
+#include "file_io.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "optbench/core/errors.hpp"
+#include "errors.hpp"
 
 namespace optbench {
 
@@ -88,7 +88,8 @@ void write_in_place(const std::filesystem::path& path, std::string_view content)
   }
   try {
     const int flags = ::fcntl(fd, F_GETFL);
-    if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail("cannot set up", path, errno);
+    if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0)
+      fail("cannot set up", path, errno);
     write_all(fd, content, path);
   } catch (...) {
     ::close(fd);

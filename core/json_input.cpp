@@ -1,4 +1,4 @@
-#include "optbench/core/json_input.hpp"
+#include "json_input.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
+#include "errors.hpp"
+#include "file_io.hpp"
 
 namespace optbench {
 
@@ -20,7 +20,8 @@ std::size_t utf8_sequence_length(const std::string& s, std::size_t i, std::size_
   const unsigned char lead = byte(i);
   std::size_t length = 0;
   unsigned char low = 0x80, high = 0xBF;  // range of the second byte
-  if (lead >= 0xC2 && lead <= 0xDF) length = 2;
+  if (lead >= 0xC2 && lead <= 0xDF)
+    length = 2;
   else if (lead >= 0xE0 && lead <= 0xEF) {
     length = 3;
     if (lead == 0xE0) low = 0xA0;
@@ -96,8 +97,7 @@ nlohmann::json parse_json_text(const std::string& field, const std::string& text
                             "' in one JSON object");
         break;
       }
-      default:
-        break;
+      default: break;
     }
     return true;
   };

@@ -1,12 +1,12 @@
-#include "optbench/core/json_reader.hpp"
+#include "json_reader.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
+#include "errors.hpp"
+#include "json_input.hpp"
 
 namespace optbench {
 

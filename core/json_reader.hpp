@@ -51,7 +51,7 @@ class JsonReader {
   void only_keys(std::initializer_list<const char*> allowed, bool editor_metadata = false) const;
   // The array's size; " must be a non-empty array, got <value>" (or "an array").
   std::size_t array(bool non_empty) const;
-  [[nodiscard]] std::string string() const;  // " must be a string, got <type> <value>"
+  [[nodiscard]] std::string string() const;    // " must be a string, got <type> <value>"
   [[nodiscard]] double finite_number() const;  // " must be a number" / " must be finite"
   // A JSON integer (30, not 30.0 or "30") in [lo, hi]; " = v is out of range [lo, hi]".
   [[nodiscard]] std::int64_t integer(std::int64_t lo, std::int64_t hi) const;

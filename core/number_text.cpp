@@ -1,4 +1,4 @@
-#include "optbench/core/number_text.hpp"
+#include "number_text.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -5,7 +5,7 @@
 // They compose: a run takes any number of them (logging, progress, early stop).
 #include <cstdint>
 
-#include "optbench/core/types.hpp"
+#include "types.hpp"
 
 namespace optbench {
 

@@ -1,10 +1,10 @@
-#include "optbench/core/optimizer.hpp"
+#include "optimizer.hpp"
 
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
+#include "errors.hpp"
 
 namespace optbench {
 
@@ -48,8 +48,7 @@ class DefinedOptimizer final : public Optimizer {
 }  // namespace
 
 RegistryEntry<Optimizer> optimizer_entry(OptimizerDefinition definition) {
-  if (!definition.run)
-    throw ConfigError("optimizer '" + definition.name + "' has no run function");
+  if (!definition.run) throw ConfigError("optimizer '" + definition.name + "' has no run function");
   // Every preset names a choice of "preset" and holds valid values: checked
   // once here, so a wrong preset fails when the registry is built.
   for (const OptimizerPreset& preset : definition.presets) {

@@ -12,10 +12,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/core/registry.hpp"
-#include "optbench/core/rng.hpp"
+#include "evaluator.hpp"
+#include "parameters.hpp"
+#include "registry.hpp"
+#include "rng.hpp"
 
 namespace optbench {
 

@@ -1,18 +1,19 @@
-#include "optbench/core/parameters.hpp"
+#include "parameters.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
+#include "errors.hpp"
 
 namespace optbench {
 
 ParameterSpec ParameterSpec::integer(std::string name, long def, long lo, long hi,
                                      std::string what) {
-  return {std::move(name), Kind::integer, static_cast<double>(def), static_cast<double>(lo),
-          static_cast<double>(hi), {}, std::move(what)};
+  return {std::move(name),         Kind::integer,           static_cast<double>(def),
+          static_cast<double>(lo), static_cast<double>(hi), {},
+          std::move(what)};
 }
 ParameterSpec ParameterSpec::real(std::string name, double def, double lo, double hi,
                                   std::string what) {
@@ -42,9 +43,7 @@ double Parameters::real(const std::string& name) const { return numbers_.at(name
 long Parameters::integer(const std::string& name) const {
   return static_cast<long>(numbers_.at(name));
 }
-const std::string& Parameters::choice(const std::string& name) const {
-  return choices_.at(name);
-}
+const std::string& Parameters::choice(const std::string& name) const { return choices_.at(name); }
 bool Parameters::given(const std::string& name) const {
   auto it = given_.find(name);
   return it != given_.end() && it->second;
@@ -67,16 +66,10 @@ nlohmann::json Parameters::to_json() const {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, kind] : kinds_) {
     switch (kind) {
-      case ParameterSpec::Kind::integer:
-        out[name] = static_cast<long>(numbers_.at(name));
-        break;
-      case ParameterSpec::Kind::real:
-        out[name] = numbers_.at(name);
-        break;
+      case ParameterSpec::Kind::integer: out[name] = static_cast<long>(numbers_.at(name)); break;
+      case ParameterSpec::Kind::real: out[name] = numbers_.at(name); break;
       case ParameterSpec::Kind::choice:
-      case ParameterSpec::Kind::text:
-        out[name] = choices_.at(name);
-        break;
+      case ParameterSpec::Kind::text: out[name] = choices_.at(name); break;
     }
   }
   return out;
@@ -127,8 +120,7 @@ Parameters Parameters::parse(const std::string& owner, const std::vector<Paramet
       std::string value = s.choices.front();
       if (present) {
         const auto& v = given.at(s.name);
-        if (!v.is_string())
-          throw ConfigError(field + " must be a string, got " + v.dump());
+        if (!v.is_string()) throw ConfigError(field + " must be a string, got " + v.dump());
         value = v.get<std::string>();
         for (const auto& [retired, choice] : s.aliases)
           if (value == retired) value = choice;
@@ -146,8 +138,7 @@ Parameters Parameters::parse(const std::string& owner, const std::vector<Paramet
     double value = s.default_value;
     if (present) {
       const auto& v = given.at(s.name);
-      if (!v.is_number())
-        throw ConfigError(field + " must be a number, got " + v.dump());
+      if (!v.is_number()) throw ConfigError(field + " must be a number, got " + v.dump());
       value = v.get<double>();
       if (!std::isfinite(value)) throw ConfigError(field + " must be finite, got " + v.dump());
       if (s.kind == ParameterSpec::Kind::integer && std::floor(value) != value)
@@ -172,9 +163,7 @@ std::string describe(const std::vector<ParameterSpec>& specs) {
       case ParameterSpec::Kind::real:
         os << "(real, default " << s.default_value << ", range " << range_text(s) << ")";
         break;
-      case ParameterSpec::Kind::text:
-        os << "(text, default '" << s.choices.front() << "')";
-        break;
+      case ParameterSpec::Kind::text: os << "(text, default '" << s.choices.front() << "')"; break;
       case ParameterSpec::Kind::choice: {
         os << "(one of";
         for (const auto& c : s.choices) os << " " << c;

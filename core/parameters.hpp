@@ -15,9 +15,9 @@ struct ParameterSpec {
   enum class Kind { integer, real, choice, text };
   std::string name;
   Kind kind = Kind::real;
-  double default_value = 0.0;      // integer / real
-  double min_value = 0.0;          // inclusive
-  double max_value = 0.0;          // inclusive
+  double default_value = 0.0;        // integer / real
+  double min_value = 0.0;            // inclusive
+  double max_value = 0.0;            // inclusive
   std::vector<std::string> choices;  // choice: the first is the default; text: {default}
   std::string description;
   // choice: retired names still accepted, each standing for one of `choices`

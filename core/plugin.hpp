@@ -20,9 +20,9 @@
 // carries its own copy of the optbench code it links.
 #include <cstdint>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
+#include "optimizer.hpp"
+#include "problem.hpp"
+#include "registry.hpp"
 
 namespace optbench {
 
@@ -57,16 +57,18 @@ struct PluginAbiTag {
 };
 
 inline constexpr PluginAbiTag current_plugin_abi() {
-  return {kPluginAbi,
+  return {
+    kPluginAbi,
 #if defined(_GLIBCXX_USE_CXX11_ABI)
-          static_cast<std::uint32_t>(_GLIBCXX_USE_CXX11_ABI),
+        static_cast<std::uint32_t>(_GLIBCXX_USE_CXX11_ABI),
 #else
-          0u,
+        0u,
 #endif
-          static_cast<std::uint32_t>(sizeof(RegistryEntry<Optimizer>)),
-          static_cast<std::uint32_t>(sizeof(Evaluator)),
-          static_cast<std::uint32_t>(sizeof(Parameters)),
-          static_cast<std::uint32_t>(EIGEN_MAX_ALIGN_BYTES)};
+        static_cast<std::uint32_t>(sizeof(RegistryEntry<Optimizer>)),
+        static_cast<std::uint32_t>(sizeof(Evaluator)),
+        static_cast<std::uint32_t>(sizeof(Parameters)),
+        static_cast<std::uint32_t>(EIGEN_MAX_ALIGN_BYTES)
+  };
 }
 
 struct PluginDescription {
@@ -81,11 +83,11 @@ struct PluginDescription {
 #define OPTBENCH_PLUGIN_ENTRY_SYMBOL "optbench_plugin_v1"
 
 #define OPTBENCH_PLUGIN(plugin_name, host_variable)                                      \
-  static void optbench_plugin_register(::optbench::PluginHost& host_variable);         \
+  static void optbench_plugin_register(::optbench::PluginHost& host_variable);           \
   extern "C" __attribute__((visibility("default"))) const ::optbench::PluginDescription* \
   optbench_plugin_v1() {                                                                 \
-    static const ::optbench::PluginDescription description{                             \
-        ::optbench::current_plugin_abi(), plugin_name, &optbench_plugin_register};      \
+    static const ::optbench::PluginDescription description{                              \
+        ::optbench::current_plugin_abi(), plugin_name, &optbench_plugin_register};       \
     return &description;                                                                 \
   }                                                                                      \
   static void optbench_plugin_register(::optbench::PluginHost& host_variable)

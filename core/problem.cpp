@@ -1,4 +1,4 @@
-#include "optbench/core/problem.hpp"
+#include "problem.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/core/types.hpp"
+#include "types.hpp"
 
 namespace optbench {
 

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/parameters.hpp"
+#include "errors.hpp"
+#include "parameters.hpp"
 
 namespace optbench {
 

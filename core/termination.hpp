@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "optbench/core/types.hpp"
+#include "types.hpp"
 
 namespace optbench {
 
@@ -20,10 +20,10 @@ const char* to_string(StopReason reason);
 
 // Failed evaluations by cause (their sum is RunResult::failed_evaluations).
 struct FailureCounts {
-  std::int64_t exceptions = 0;   // evaluate() threw
+  std::int64_t exceptions = 0;  // evaluate() threw
   std::int64_t not_a_number = 0;
   std::int64_t infinite = 0;
-  std::int64_t time_limit = 0;   // took longer than max_evaluation_seconds
+  std::int64_t time_limit = 0;  // took longer than max_evaluation_seconds
   [[nodiscard]] std::int64_t total() const {
     return exceptions + not_a_number + infinite + time_limit;
   }

@@ -1,4 +1,4 @@
-#include "optbench/harness/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -75,9 +75,9 @@ std::string file_name_of(std::string label) {
 
 std::filesystem::path temporary_target(const std::filesystem::path& file) {
   std::string name = file.filename().string();
-  name.resize(name.size() - temporary_suffix.size());     // drop ".partial"
-  name.resize(name.rfind('.'));                            // drop ".<n>"
-  name.resize(name.rfind('.'));                            // drop ".<pid>"
+  name.resize(name.size() - temporary_suffix.size());  // drop ".partial"
+  name.resize(name.rfind('.'));                        // drop ".<n>"
+  name.resize(name.rfind('.'));                        // drop ".<pid>"
   return file.parent_path() / name;
 }
 

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "optbench/core/file_io.hpp"
+#include "../core/file_io.hpp"
 
 namespace optbench {
 

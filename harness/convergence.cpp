@@ -1,4 +1,4 @@
-#include "optbench/harness/convergence.hpp"
+#include "convergence.hpp"
 
 #include <cmath>
 #include <limits>
@@ -35,8 +35,7 @@ void ConvergenceRecorder::on_evaluation(std::int64_t evaluation, const VectorRef
 
 std::size_t dense_iteration_prefix(const ConvergenceTrace& trace) {
   std::size_t n = 0;
-  while (n < trace.iterations.size() &&
-         trace.iterations[n] == static_cast<std::int64_t>(n) + 1)
+  while (n < trace.iterations.size() && trace.iterations[n] == static_cast<std::int64_t>(n) + 1)
     ++n;
   return n;
 }
@@ -48,10 +47,10 @@ void ConvergenceRecorder::on_iteration(std::int64_t iteration, std::int64_t eval
     keep = keep || iteration == next_iteration_checkpoint_;
     while (next_iteration_checkpoint_ <= iteration) {
       ++next_iteration_power_;
-      const double next = std::ceil(
-          std::pow(10.0, static_cast<double>(next_iteration_power_) /
-                             static_cast<double>(kIterationCheckpointsPerDecade)) -
-          1e-9);
+      const double next =
+          std::ceil(std::pow(10.0, static_cast<double>(next_iteration_power_) /
+                                       static_cast<double>(kIterationCheckpointsPerDecade)) -
+                    1e-9);
       next_iteration_checkpoint_ = next < 9.0e18 ? static_cast<std::int64_t>(next)
                                                  : std::numeric_limits<std::int64_t>::max();
     }

@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "optbench/core/observer.hpp"
-#include "optbench/core/termination.hpp"
+#include "../core/observer.hpp"
+#include "../core/termination.hpp"
 
 namespace optbench {
 

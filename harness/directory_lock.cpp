@@ -1,4 +1,4 @@
-#include "optbench/harness/directory_lock.hpp"
+#include "directory_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "optbench/core/errors.hpp"
+#include "../core/errors.hpp"
 
 namespace optbench {
 
@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 int open_lock_file(const fs::path& path) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0)
-    throw std::runtime_error("cannot open lock file '" + path.string() + "': " +
-                             std::strerror(errno));
+    throw std::runtime_error("cannot open lock file '" + path.string() +
+                             "': " + std::strerror(errno));
   return fd;
 }
 
@@ -50,8 +50,8 @@ std::string read_trimmed(const fs::path& path) {
 // Records the holder in a file held exclusively (best effort: the lock is
 // what protects, the text only names the holder in messages).
 void write_holder(int fd, const std::string& what) {
-  const std::string text = "pid " + std::to_string(::getpid()) + " on host " + host_name() +
-                           " (" + what + ")\n";
+  const std::string text =
+      "pid " + std::to_string(::getpid()) + " on host " + host_name() + " (" + what + ")\n";
   if (::ftruncate(fd, 0) == 0) {
     const ssize_t written = ::pwrite(fd, text.data(), text.size(), 0);
     (void)written;
@@ -111,20 +111,21 @@ DirectoryLock::DirectoryLock(const fs::path& dir, std::optional<Shard> shard)
     if (!shard_) {
       if (!try_flock(main_fd_, LOCK_EX, main_file)) {
         std::string holder = read_trimmed(main_file);
-        if (holder.empty()) holder = "the shards of a job array (see " + dir.string() +
-                                     "/.lock.shard-*)";
+        if (holder.empty())
+          holder = "the shards of a job array (see " + dir.string() + "/.lock.shard-*)";
         throw ConfigError("--out '" + dir.string() + "' is being written by another optbench " +
-                          "run: " + holder + "; wait for it to finish or choose another "
+                          "run: " + holder +
+                          "; wait for it to finish or choose another "
                           "output directory");
       }
       write_holder(main_fd_, "whole run");
       return;
     }
     if (!try_flock(main_fd_, LOCK_SH, main_file))
-      throw ConfigError("--shard " + std::to_string(shard_->index + 1) + "/" +
-                        std::to_string(shard_->count) + ": --out '" + dir.string() +
-                        "' is being written by a whole (unsharded) run: " +
-                        read_trimmed(main_file));
+      throw ConfigError(
+          "--shard " + std::to_string(shard_->index + 1) + "/" + std::to_string(shard_->count) +
+          ": --out '" + dir.string() +
+          "' is being written by a whole (unsharded) run: " + read_trimmed(main_file));
     const fs::path shard_file = dir / shard_file_name(*shard_);
     shard_fd_ = open_lock_file(shard_file);
     if (!try_flock(shard_fd_, LOCK_EX, shard_file))

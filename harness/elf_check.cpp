@@ -1,4 +1,4 @@
-#include "optbench/harness/elf_check.hpp"
+#include "elf_check.hpp"
 
 #include <elf.h>
 #include <fcntl.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "optbench/core/errors.hpp"
+#include "../core/errors.hpp"
 
 namespace optbench {
 
@@ -73,7 +73,8 @@ void check_elf_shared_object(const std::string& field, const std::filesystem::pa
       __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? ELFDATA2LSB : ELFDATA2MSB;
   if (header.e_ident[EI_DATA] != native_data) throw bad("another byte order");
   if (header.e_ident[EI_VERSION] != EV_CURRENT) throw bad("unknown ELF version");
-  if (header.e_type != ET_DYN) throw bad("not a shared object (e_type " + std::to_string(header.e_type) + ")");
+  if (header.e_type != ET_DYN)
+    throw bad("not a shared object (e_type " + std::to_string(header.e_type) + ")");
   if (header.e_machine != native_machine)
     throw bad("built for another machine (e_machine " + std::to_string(header.e_machine) + ")");
   if (header.e_phentsize != sizeof(Elf64_Phdr) || header.e_phnum == 0)
@@ -81,8 +82,7 @@ void check_elf_shared_object(const std::string& field, const std::filesystem::pa
   if (!within(header.e_phoff, header.e_phnum, header.e_phentsize, file_size))
     throw bad("its program header table ends past the end of the file (" +
               std::to_string(file_size) + " bytes): truncated?");
-  if (header.e_shoff != 0 &&
-      !within(header.e_shoff, header.e_shnum, header.e_shentsize, file_size))
+  if (header.e_shoff != 0 && !within(header.e_shoff, header.e_shnum, header.e_shentsize, file_size))
     throw bad("its section header table ends past the end of the file (" +
               std::to_string(file_size) + " bytes): truncated?");
   std::vector<Elf64_Phdr> segments(header.e_phnum);
@@ -93,8 +93,9 @@ void check_elf_shared_object(const std::string& field, const std::filesystem::pa
     if (s.p_type != PT_LOAD) continue;
     if (!within(s.p_offset, 1, s.p_filesz, file_size))
       throw bad("loadable segment " + std::to_string(i) + " (bytes " + std::to_string(s.p_offset) +
-                " to " + std::to_string(s.p_offset + s.p_filesz) + ") ends past the end of the file (" +
-                std::to_string(file_size) + " bytes): truncated?");
+                " to " + std::to_string(s.p_offset + s.p_filesz) +
+                ") ends past the end of the file (" + std::to_string(file_size) +
+                " bytes): truncated?");
   }
 }
 

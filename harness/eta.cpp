@@ -1,4 +1,4 @@
-#include "optbench/harness/eta.hpp"
+#include "eta.hpp"
 
 #include <algorithm>
 

@@ -33,8 +33,8 @@ class EtaEstimate {
   struct Cost {
     double seconds = 0, budget = 0;  // over finished runs
   };
-  std::vector<Cost> cost_;                     // per problem index
-  std::vector<double> pending_budget_;         // per problem index
+  std::vector<Cost> cost_;              // per problem index
+  std::vector<double> pending_budget_;  // per problem index
   double finished_seconds_ = 0, finished_budget_ = 0;
   int finished_runs_ = 0, pending_runs_ = 0;
 };

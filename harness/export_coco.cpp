@@ -1,16 +1,16 @@
-#include "optbench/harness/export_coco.hpp"
+#include "export_coco.hpp"
 
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/version.hpp"
+#include "atomic_file.hpp"
+#include "version.hpp"
 
 namespace optbench {
 
@@ -104,8 +104,8 @@ std::size_t export_coco(const LoadedResults& r, const fs::path& out) {
     if (last_written != rec.result.evaluations)
       d.tdat += line(rec.result.evaluations, rec.result.best_value, f_opt);
     const std::int64_t instance = x.f.instance.value_or(rec.run + 1);
-    d.index += ", " + std::to_string(instance) + ":" + std::to_string(rec.result.evaluations) + "|" +
-               printf_text("%.1e", rec.result.best_value - f_opt);
+    d.index += ", " + std::to_string(instance) + ":" + std::to_string(rec.result.evaluations) +
+               "|" + printf_text("%.1e", rec.result.best_value - f_opt);
     ++written;
   }
   const std::string version = build_info().value("version", std::string("unknown"));

@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <filesystem>
 
-#include "optbench/harness/report.hpp"
+#include "report.hpp"
 
 namespace optbench {
 

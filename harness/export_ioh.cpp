@@ -1,4 +1,4 @@
-#include "optbench/harness/export_ioh.hpp"
+#include "export_ioh.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/atomic_file.hpp"
+#include "../core/errors.hpp"
+#include "atomic_file.hpp"
 
 namespace optbench {
 
@@ -21,12 +21,30 @@ using nlohmann::json;
 
 // IOHexperimenter's names of the 24 BBOB functions (ioh::problem::bbob).
 const char* bbob_name(std::int64_t f) {
-  static const char* names[] = {"Sphere", "Ellipsoid", "Rastrigin", "BuecheRastrigin",
-                                "LinearSlope", "AttractiveSector", "StepEllipsoid", "Rosenbrock",
-                                "RosenbrockRotated", "EllipsoidRotated", "Discus", "BentCigar",
-                                "SharpRidge", "DifferentPowers", "RastriginRotated", "Weierstrass",
-                                "Schaffers10", "Schaffers1000", "GriewankRosenBrock", "Schwefel",
-                                "Gallagher101", "Gallagher21", "Katsuura", "LunacekBiRastrigin"};
+  static const char* names[] = {"Sphere",
+                                "Ellipsoid",
+                                "Rastrigin",
+                                "BuecheRastrigin",
+                                "LinearSlope",
+                                "AttractiveSector",
+                                "StepEllipsoid",
+                                "Rosenbrock",
+                                "RosenbrockRotated",
+                                "EllipsoidRotated",
+                                "Discus",
+                                "BentCigar",
+                                "SharpRidge",
+                                "DifferentPowers",
+                                "RastriginRotated",
+                                "Weierstrass",
+                                "Schaffers10",
+                                "Schaffers1000",
+                                "GriewankRosenBrock",
+                                "Schwefel",
+                                "Gallagher101",
+                                "Gallagher21",
+                                "Katsuura",
+                                "LunacekBiRastrigin"};
   return f >= 1 && f <= 24 ? names[f - 1] : nullptr;
 }
 

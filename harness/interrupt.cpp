@@ -1,4 +1,4 @@
-#include "optbench/harness/interrupt.hpp"
+#include "interrupt.hpp"
 
 #include <csignal>
 

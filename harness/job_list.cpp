@@ -1,4 +1,4 @@
-#include "optbench/harness/job_list.hpp"
+#include "job_list.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -19,15 +19,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/eta.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../core/errors.hpp"
+#include "../core/optimizer.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "atomic_file.hpp"
+#include "convergence.hpp"
+#include "eta.hpp"
+#include "runner.hpp"
+#include "version.hpp"
 
 namespace optbench {
 
@@ -67,10 +67,9 @@ bool record_matches(const RunRecord& r, const Suite& suite, const Job& job) {
   const SuiteProblem& p = suite.problems[job.problem];
   const SuiteOptimizer& o = suite.optimizers[job.optimizer];
   return r.suite == suite.name && r.problem_label == p.label && r.problem_name == p.name &&
-         r.problem_options == p.options &&
-         r.optimizer_label == o.label && r.optimizer_name == o.name &&
-         r.optimizer_parameters == o.parameters &&
-         r.run == job.run && r.seed == job.seed && r.budget_evaluations == p.max_evaluations &&
+         r.problem_options == p.options && r.optimizer_label == o.label &&
+         r.optimizer_name == o.name && r.optimizer_parameters == o.parameters && r.run == job.run &&
+         r.seed == job.seed && r.budget_evaluations == p.max_evaluations &&
          r.budget_iterations == suite.termination.max_iterations &&
          r.max_evaluation_seconds == suite.max_evaluation_seconds;
 }
@@ -152,7 +151,8 @@ class Progress {
   static std::vector<EtaEstimate::Run> eta_runs(const Suite& suite, const std::vector<Job>& jobs) {
     std::vector<EtaEstimate::Run> runs;
     runs.reserve(jobs.size());
-    for (const Job& j : jobs) runs.push_back({j.problem, suite.problems[j.problem].max_evaluations});
+    for (const Job& j : jobs)
+      runs.push_back({j.problem, suite.problems[j.problem].max_evaluations});
     return runs;
   }
 
@@ -192,7 +192,8 @@ json effective_parameters(const json& entry) {
 
 json results_of(json suite) {
   if (!suite.is_object()) return suite;
-  for (const char* key : {"description", "targets", "target_precisions", "plugins"}) suite.erase(key);
+  for (const char* key : {"description", "targets", "target_precisions", "plugins"})
+    suite.erase(key);
   if (suite.contains("problems") && suite["problems"].is_array())
     for (auto& p : suite["problems"])
       if (p.is_object())
@@ -215,7 +216,8 @@ void check_and_store_suite(const Suite& suite, const fs::path& out_dir, bool res
     try {
       stored = json::parse(read_text(path));
     } catch (const json::exception&) {
-      throw ConfigError("--out '" + out_dir.string() + "': its suite.json is not valid JSON; "
+      throw ConfigError("--out '" + out_dir.string() +
+                        "': its suite.json is not valid JSON; "
                         "choose another output directory");
     }
     if (same_experiment(stored, canonical)) {
@@ -290,8 +292,10 @@ int shard_number(std::string_view text) {
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  const int index = slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(0, slash));
-  const int count = slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(slash + 1));
+  const int index =
+      slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(0, slash));
+  const int count =
+      slash == std::string::npos ? -1 : shard_number(std::string_view(text).substr(slash + 1));
   const bool ok = index >= 0 && count >= 0;
   if (!ok || count < 1 || count > 1000000)
     throw ConfigError("--shard = '" + text +
@@ -365,8 +369,8 @@ void order_longest_first(const Suite& suite, std::vector<Job>& jobs) {
   }
   for (Job& job : jobs) {
     const auto& p = suite.problems[job.problem];
-    job.expected_seconds = static_cast<double>(p.max_evaluations) *
-                           std::max(per_evaluation[job.problem], 1e-9);
+    job.expected_seconds =
+        static_cast<double>(p.max_evaluations) * std::max(per_evaluation[job.problem], 1e-9);
   }
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
     return a.expected_seconds > b.expected_seconds;
@@ -559,8 +563,8 @@ void RecordWriter::fill(RunnerSummary& summary) {
   for (const auto& [order, text] : state_->failures) summary.failures.push_back(text);
 }
 
-PreparedRun prepare_run(const Suite& suite, const fs::path& out_dir,
-                        const RunnerOptions& options, bool estimate_costs) {
+PreparedRun prepare_run(const Suite& suite, const fs::path& out_dir, const RunnerOptions& options,
+                        bool estimate_costs) {
   if (options.threads < 0)
     throw ConfigError("--threads = " + std::to_string(options.threads) + " must be >= 0");
   if (options.shard && (options.shard->count < 1 || options.shard->index < 0 ||
@@ -639,8 +643,9 @@ DirectoryStatus directory_status(const fs::path& out_dir, const Suite& suite) {
     long pid = 0;
     if (!it->is_regular_file(error) || !is_temporary_name(it->path().filename().string(), &pid))
       continue;
-    const bool alive = !holders.empty() && (pid == static_cast<long>(::getpid()) ||
-                                            ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH);
+    const bool alive =
+        !holders.empty() && (pid == static_cast<long>(::getpid()) ||
+                             ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH);
     ++(alive ? status.live_temporaries : status.stale_temporaries);
   }
   return status;

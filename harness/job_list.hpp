@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/interrupt.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/suite.hpp"
+#include "directory_lock.hpp"
+#include "interrupt.hpp"
+#include "run_record.hpp"
+#include "suite.hpp"
 
 namespace optbench {
 
@@ -108,7 +108,7 @@ struct JobOutcome {
   bool failed = false;     // the run threw: the file records the error
   std::string id;          // "problem/optimizer/run"
   std::string error;
-  std::string file_text;   // the run file's exact content
+  std::string file_text;            // the run file's exact content
   std::optional<RunRecord> record;  // set when executed in this process
 };
 
@@ -173,9 +173,9 @@ struct DirectoryStatus {
   std::vector<PairStatus> pairs;  // suite order
   int complete = 0, missing = 0, failed = 0, invalid = 0;
   std::vector<std::string> incomplete;  // "problem/optimizer/run: state (why)", suite order
-  int stale_temporaries = 0;  // *.partial that no live writer owns
-  int live_temporaries = 0;   // *.partial of a writer still running
-  std::string writers;        // who holds the directory's locks now; empty when none
+  int stale_temporaries = 0;            // *.partial that no live writer owns
+  int live_temporaries = 0;             // *.partial of a writer still running
+  std::string writers;                  // who holds the directory's locks now; empty when none
 };
 DirectoryStatus directory_status(const std::filesystem::path& out_dir, const Suite& suite);
 

@@ -1,4 +1,4 @@
-#include "optbench/harness/json_io.hpp"
+#include "json_io.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
+#include "../core/errors.hpp"
 
 namespace optbench {
 
@@ -34,7 +34,8 @@ std::uint64_t parse_unsigned(const std::string& field, const std::string& text, 
   std::uint64_t value = 0;
   const char* last = text.data() + text.size();
   const auto [end, ec] = std::from_chars(text.data(), last, value, 10);
-  if (ec == std::errc::result_out_of_range || (ec == std::errc{} && end == last && (value < min || value > max)))
+  if (ec == std::errc::result_out_of_range ||
+      (ec == std::errc{} && end == last && (value < min || value > max)))
     throw ConfigError(field + ": '" + shorten_for_message(text) + "' is out of range [" +
                       std::to_string(min) + ", " + std::to_string(max) + "]");
   if (text.empty() || ec != std::errc{} || end != last)

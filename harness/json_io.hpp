@@ -7,8 +7,8 @@
 // "last key wins". Messages quote at most a short prefix of the input.
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,7 +17,7 @@
 // kMaxJsonDepth, kMaxJsonBytes, shorten_for_message, parse_json_text and
 // read_text_file live in core (the problem libraries parse their files with
 // them too).
-#include "optbench/core/json_input.hpp"
+#include "../core/json_input.hpp"
 
 namespace optbench {
 

@@ -1,4 +1,4 @@
-#include "optbench/harness/mpi_backend.hpp"
+#include "mpi_backend.hpp"
 
 // The C API only: keep Open MPI's and MPICH's C++ bindings out.
 #define OMPI_SKIP_MPICXX 1
@@ -18,14 +18,14 @@
 #include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/interrupt.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../core/errors.hpp"
+#include "directory_lock.hpp"
+#include "interrupt.hpp"
+#include "job_list.hpp"
+#include "suite.hpp"
 
 namespace optbench {
 
@@ -168,8 +168,7 @@ void work(const SuiteInstances& instances, int rank, const StopFlags& flags) {
       }
       reply = outcome.abandoned ? "A" : (outcome.failed ? "F" : "C") + outcome.file_text;
     }
-    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_CHAR, 0, tag_result,
-             MPI_COMM_WORLD);
+    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_CHAR, 0, tag_result, MPI_COMM_WORLD);
   }
 }
 
@@ -277,7 +276,8 @@ struct Coordinator {
     std::optional<Clock::time_point> stop_since;
     bool gave_up = false;
     std::string buffer;
-    while (std::any_of(in_flight.begin(), in_flight.end(), [](const auto& j) { return j.has_value(); })) {
+    while (std::any_of(in_flight.begin(), in_flight.end(),
+                       [](const auto& j) { return j.has_value(); })) {
       int arrived = 0;
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, tag_result, MPI_COMM_WORLD, &arrived, &status);
@@ -358,14 +358,19 @@ MpiOutcome run_suite_mpi(const fs::path& suite_file, const fs::path& out_dir,
 
   // 1. The suite: rank 0 reads it, every rank parses and validates it.
   std::string text;
-  if (!step([&] { if (root) text = read_suite_text(suite_file); })) return finish();
+  if (!step([&] {
+        if (root) text = read_suite_text(suite_file);
+      }))
+    return finish();
   text = broadcast_text(text, session->rank);
   std::optional<Suite> suite;
   if (!step([&] { suite.emplace(parse_suite_text(text, suite_file)); })) return finish();
 
   // 2. Rank 0 prepares the directory (lock, suite.json, pending jobs).
   std::optional<PreparedRun> prepared;
-  if (!step([&] { if (root) prepared.emplace(prepare_run(*suite, out_dir, options)); }))
+  if (!step([&] {
+        if (root) prepared.emplace(prepare_run(*suite, out_dir, options));
+      }))
     return finish();
 
   // 3. Every rank builds its problems and optimisers.
@@ -392,8 +397,7 @@ MpiOutcome run_suite_mpi(const fs::path& suite_file, const fs::path& out_dir,
   summary.selected = prepared->selected;
   summary.skipped = prepared->skipped;
   summary.stale_temporaries_removed = prepared->stale_temporaries_removed;
-  RecordWriter writer(out_dir, *suite, prepared->pending, options.quiet,
-                      options.on_run_written);
+  RecordWriter writer(out_dir, *suite, prepared->pending, options.quiet, options.on_run_written);
   Coordinator coordinator(*instances, writer, flags, session->size);
   coordinator.queue.assign(prepared->pending.begin(), prepared->pending.end());
   const bool answered = coordinator.dispatch(mpi_options.rank0_runs_jobs || session->size == 1);
@@ -405,8 +409,8 @@ MpiOutcome run_suite_mpi(const fs::path& suite_file, const fs::path& out_dir,
   result.exit_code = exit_status(summary);
   result.worker_jobs = coordinator.worker_jobs;
   if (coordinator.worker_jobs > 0) {
-    result.rank0_message_us = 1e6 * (coordinator.message_seconds - coordinator.write_seconds) /
-                              coordinator.worker_jobs;
+    result.rank0_message_us =
+        1e6 * (coordinator.message_seconds - coordinator.write_seconds) / coordinator.worker_jobs;
     result.rank0_write_us = 1e6 * coordinator.write_seconds / coordinator.worker_jobs;
   }
   if (coordinator.write_error) {

@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <string>
 
-#include "optbench/harness/runner.hpp"
+#include "runner.hpp"
 
 namespace optbench {
 
@@ -31,10 +31,10 @@ struct MpiOutcome {
   int rank = 0;
   int ranks = 1;
   RunnerSummary summary;
-  int exit_code = 0;             // what this rank's process should exit with
-  double rank0_message_us = 0;   // rank 0: mean receive + dispatch time per worker job
-  double rank0_write_us = 0;     // rank 0: mean atomic write time per worker job
-  int worker_jobs = 0;           // rank 0: jobs that came back from other ranks
+  int exit_code = 0;            // what this rank's process should exit with
+  double rank0_message_us = 0;  // rank 0: mean receive + dispatch time per worker job
+  double rank0_write_us = 0;    // rank 0: mean atomic write time per worker job
+  int worker_jobs = 0;          // rank 0: jobs that came back from other ranks
 };
 
 // Initialises MPI, runs the suite over all ranks, finalises. Configuration

@@ -1,14 +1,14 @@
-#include "optbench/harness/plugin.hpp"
+#include "plugin.hpp"
 
 #include <dlfcn.h>
 
 #include <mutex>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/plugin.hpp"
-#include "optbench/harness/elf_check.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../core/errors.hpp"
+#include "../core/plugin.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "elf_check.hpp"
 
 namespace optbench {
 namespace {

@@ -10,8 +10,8 @@
 namespace optbench {
 
 struct LoadedPlugin {
-  std::string name;             // as the plugin calls itself
-  std::filesystem::path path;   // canonical path of the library
+  std::string name;            // as the plugin calls itself
+  std::filesystem::path path;  // canonical path of the library
   std::vector<std::string> optimizers;
   std::vector<std::string> problems;
 };

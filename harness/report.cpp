@@ -1,4 +1,4 @@
-#include "optbench/harness/report.hpp"
+#include "report.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cerrno>
 
-#include "optbench/harness/report_common.hpp"
-#include "optbench/problems/report_sections.hpp"
+#include "../problems/report_sections.hpp"
+#include "report_common.hpp"
 
 // `optbench report`: the composition of the report's sections (report_load,
 // report_tables, report_stats with report_aggregate, report_markdown), the
@@ -34,8 +34,6 @@ int run_program(const std::vector<std::string>& argv) {
     if (errno != EINTR) return 127;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
-
-
 
 // Figures of an earlier report never outlive it: the script draws them
 // afresh, and the report links only those present after it succeeded.

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/results_table.hpp"
-#include "optbench/harness/run_record.hpp"
+#include "results_table.hpp"
+#include "run_record.hpp"
 
 namespace optbench {
 
@@ -26,9 +26,12 @@ struct LoadedResults {
   std::vector<RunRecord> failed;
   std::vector<std::string> ignored;  // "path: why" (unexpected, invalid or another experiment's)
   std::vector<std::string> missing;  // expected run ids without a usable file
-  std::vector<std::string> invalid;  // the expected files among `ignored` (truncated, another experiment's)
+  std::vector<std::string>
+      invalid;  // the expected files among `ignored` (truncated, another experiment's)
   std::size_t expected = 0;
-  [[nodiscard]] bool complete() const { return ignored.empty() && missing.empty() && failed.empty(); }
+  [[nodiscard]] bool complete() const {
+    return ignored.empty() && missing.empty() && failed.empty();
+  }
 };
 // Throws ConfigError when DIR has no suite.json or no complete record at all.
 LoadedResults load_results(const std::filesystem::path& dir);
@@ -56,8 +59,8 @@ struct ReportOptions {
 struct ReportOutcome {
   std::filesystem::path markdown;
   bool figures = false;
-  std::string figure_error;  // why figures are missing, with what to install
-  std::vector<std::string> figure_files;  // stems of figures/*.png drawn this time
+  std::string figure_error;                   // why figures are missing, with what to install
+  std::vector<std::string> figure_files;      // stems of figures/*.png drawn this time
   std::vector<std::string> ignored, missing;  // as in LoadedResults
   std::size_t failed_runs = 0;
 };

@@ -8,8 +8,8 @@
 #include <map>
 #include <numeric>
 
-#include "optbench/harness/report_common.hpp"
-#include "optbench/harness/stats.hpp"
+#include "report_common.hpp"
+#include "stats.hpp"
 
 namespace optbench::report_detail {
 
@@ -40,7 +40,6 @@ struct SplitMix {
   }
 };
 
-
 // A problem of the aggregated views: its label, the function it instantiates
 // (the group key over instances) and its optimum.
 struct Member {
@@ -50,7 +49,8 @@ struct Member {
 };
 
 // The problems with a known optimum (and runs), by dimension, in suite order.
-std::map<std::int64_t, std::vector<Member>> members_by_dimension(const Results& r, const Cells& cells,
+std::map<std::int64_t, std::vector<Member>> members_by_dimension(const Results& r,
+                                                                 const Cells& cells,
                                                                  const ProblemFactsByLabel& facts) {
   std::map<std::int64_t, std::vector<Member>> by_dimension;
   for (const auto& p : r.suite.at("problems")) {
@@ -156,7 +156,8 @@ json ecdf_view(const Results& r, const Cells& cells, const std::vector<std::stri
   for (double c : vb_counts) vb.push_back(vb_pairs > 0 ? c / vb_pairs : 0.0);
   ecdf["virtual_best"] = vb;
   ecdf["virtual_best_definition"] =
-      "per (problem, target) the runs of the optimiser with the smallest ERT (COCO's best-2009 idea "
+      "per (problem, target) the runs of the optimiser with the smallest ERT (COCO's best-2009 "
+      "idea "
       "over the compared optimisers)";
   ecdf["pairs_per_optimizer"] = pairs;
   return ecdf;
@@ -170,7 +171,8 @@ constexpr int bootstrap_samples = 1000;
 std::pair<double, double> bootstrap_ert_range(const HitTimes& h, double t, std::int64_t dimension,
                                               const std::string& function, const std::string& opt) {
   std::uint64_t seed = 0xC0C0ull ^ static_cast<std::uint64_t>(dimension) * 0x100000001B3ull;
-  for (char ch : function + "\x1f" + opt) seed = (seed ^ static_cast<unsigned char>(ch)) * 0x100000001B3ull;
+  for (char ch : function + "\x1f" + opt)
+    seed = (seed ^ static_cast<unsigned char>(ch)) * 0x100000001B3ull;
   seed ^= static_cast<std::uint64_t>(std::llround(-std::log10(t) * 16.0 + 1000.0));
   SplitMix rng{seed};
   std::vector<double> samples;
@@ -262,8 +264,9 @@ json fixed_budget_row(const Results& r, const Cells& cells, const std::string& o
 }
 
 // The aggregated views of one dimension.
-json dimension_view(const Results& r, const Cells& cells, const std::vector<std::string>& optimizers,
-                    std::int64_t dimension, const std::vector<Member>& members,
+json dimension_view(const Results& r, const Cells& cells,
+                    const std::vector<std::string>& optimizers, std::int64_t dimension,
+                    const std::vector<Member>& members,
                     const std::vector<double>& table_precisions) {
   const double D = static_cast<double>(std::max<std::int64_t>(dimension, 1));
   std::vector<std::string> functions;  // in suite order
@@ -298,23 +301,24 @@ json dimension_view(const Results& r, const Cells& cells, const std::vector<std:
 // the runtime ECDF over functions and COCO's 51 targets (x = evaluations / D)
 // with the virtual best of the compared optimisers, ERT per function with
 // bootstrapped 10-90 % ranges, and precision after fixed budgets.
-json aggregated_view(const Results& r, const Cells& cells, const std::vector<std::string>& optimizers,
-                     const ProblemFactsByLabel& facts) {
+json aggregated_view(const Results& r, const Cells& cells,
+                     const std::vector<std::string>& optimizers, const ProblemFactsByLabel& facts) {
   const auto by_dimension = members_by_dimension(r, cells, facts);
   if (by_dimension.empty()) return nullptr;
   const std::vector<double> table_precisions{1e1, 1e0, 1e-1, 1e-3, 1e-5, 1e-7};
   json out;
   out["targets"] = "COCO's 51 precisions 10^2 ... 10^-8 (f - f_opt)";
   out["ert_precisions"] = table_precisions;
-  out["bootstrap"] = {{"samples", bootstrap_samples},
-                      {"quantiles", {0.1, 0.9}},
-                      {"method", "runs resampled with replacement, ERT of each resample; SplitMix64 seeded per cell"}};
+  out["bootstrap"] = {
+      {"samples", bootstrap_samples},
+      {"quantiles", {0.1, 0.9}},
+      {"method",
+       "runs resampled with replacement, ERT of each resample; SplitMix64 seeded per cell"}};
   json dims = json::array();
   for (const auto& [dimension, members] : by_dimension)
     dims.push_back(dimension_view(r, cells, optimizers, dimension, members, table_precisions));
   out["dimensions"] = dims;
   return out;
 }
-
 
 }  // namespace optbench::report_detail

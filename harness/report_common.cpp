@@ -1,12 +1,12 @@
-#include "optbench/harness/report_common.hpp"
+#include "report_common.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/stats.hpp"
+#include "atomic_file.hpp"
+#include "stats.hpp"
 
 namespace optbench::report_detail {
 
@@ -95,7 +95,8 @@ std::pair<std::vector<double>, std::string> targets_for(const Results& r, const 
   for (double q : {0.75, 0.5, 0.25}) targets.push_back(stats::quantile(pooled, q));
   std::sort(targets.begin(), targets.end(), std::greater<>());
   targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-  return {targets, "pooled final-value quartiles of the non-penalty runs (no targets in the suite)"};
+  return {targets,
+          "pooled final-value quartiles of the non-penalty runs (no targets in the suite)"};
 }
 
 }  // namespace optbench::report_detail

@@ -17,8 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/report.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../problems/registry.hpp"
+#include "report.hpp"
 
 namespace optbench::report_detail {
 
@@ -91,8 +91,8 @@ std::pair<std::vector<double>, std::string> targets_for(const Results& r, const 
 
 // The sections' entry points.
 // report_aggregate.cpp: the COCO-style views of stats.json's "aggregated".
-json aggregated_view(const Results& r, const Cells& cells, const std::vector<std::string>& optimizers,
-                     const ProblemFactsByLabel& facts);
+json aggregated_view(const Results& r, const Cells& cells,
+                     const std::vector<std::string>& optimizers, const ProblemFactsByLabel& facts);
 // report_markdown.cpp: report.md from stats.json and what the figures gave.
 std::string markdown(const json& s, const ReportOutcome& outcome);
 

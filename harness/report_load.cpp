@@ -5,11 +5,11 @@
 #include <set>
 #include <tuple>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/report_common.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../core/errors.hpp"
+#include "../core/json_input.hpp"
+#include "job_list.hpp"
+#include "report_common.hpp"
+#include "suite.hpp"
 
 namespace optbench {
 
@@ -66,8 +66,9 @@ std::vector<std::string> unexpected_run_files(const fs::path& dir,
     if (expected_paths.count(p)) continue;
     const std::string ext = p.extension().string();
     if (ext == ".partial" || ext == ".tmp") continue;  // an in-progress atomic write
-    others.push_back(p.string() + ": not a run file of this suite (name, run index, problem or "
-                                  "optimiser not in suite.json)");
+    others.push_back(p.string() +
+                     ": not a run file of this suite (name, run index, problem or "
+                     "optimiser not in suite.json)");
   }
   std::sort(others.begin(), others.end());
   return others;
@@ -105,11 +106,11 @@ LoadedResults load_results(const std::filesystem::path& dir) {
            std::tie(b.problem_label, b.optimizer_label, b.run);
   });
   if (r.records.empty())
-    throw ConfigError("'" + dir.string() + "' holds no complete run files of its suite under runs/" +
-                      (r.failed.empty() ? std::string()
-                                        : " (" + std::to_string(r.failed.size()) +
-                                              " failed runs, e.g. " + r.failed.front().id() +
-                                              ": " + r.failed.front().error + ")"));
+    throw ConfigError(
+        "'" + dir.string() + "' holds no complete run files of its suite under runs/" +
+        (r.failed.empty() ? std::string()
+                          : " (" + std::to_string(r.failed.size()) + " failed runs, e.g. " +
+                                r.failed.front().id() + ": " + r.failed.front().error + ")"));
   return r;
 }
 

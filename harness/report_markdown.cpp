@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "optbench/harness/report_common.hpp"
-#include "optbench/problems/report_sections.hpp"
+#include "../problems/report_sections.hpp"
+#include "report_common.hpp"
 
 namespace optbench::report_detail {
 
@@ -79,8 +79,9 @@ void fixed_budget_markdown(std::ostringstream& md, const json& d) {
     md << "| " << r["function"].get<std::string>() << " | " << r["optimizer"].get<std::string>()
        << " |";
     for (const auto& b : r["at"])
-      md << " " << (b["median_precision"].is_null() ? std::string("—")
-                                                    : short_number(b["median_precision"]))
+      md << " "
+         << (b["median_precision"].is_null() ? std::string("—")
+                                             : short_number(b["median_precision"]))
          << " |";
     md << "\n";
   }
@@ -192,14 +193,15 @@ void best_design_markdown(std::ostringstream& md, const json& s) {
     for (const auto& o : p["optimizers"]) {
       const json& b = o["best_design"];
       std::string x = "[";
-      for (std::size_t i = 0; i < b["x"].size(); ++i) x += (i ? ", " : "") + short_number(b["x"][i]);
+      for (std::size_t i = 0; i < b["x"].size(); ++i)
+        x += (i ? ", " : "") + short_number(b["x"][i]);
       x += "]";
       std::string verdict;
       if (b.contains("description") && b["description"].is_object())
         verdict = b["description"].value("outcome", std::string());
-      md << "| " << p["label"].get<std::string>() << " | " << o["label"].get<std::string>()
-         << " | " << b["run"] << " | " << short_number(b["value"]) << " | " << x << " | "
-         << verdict << " |\n";
+      md << "| " << p["label"].get<std::string>() << " | " << o["label"].get<std::string>() << " | "
+         << b["run"] << " | " << short_number(b["value"]) << " | " << x << " | " << verdict
+         << " |\n";
     }
   md << "\n";
 }
@@ -233,16 +235,17 @@ void problem_markdown(std::ostringstream& md, const json& p) {
     }
   }
   if (!p["pairwise"].empty()) {
-    md << "\nMann–Whitney U (two-sided), Holm over all " << "pairs of the report; "
+    md << "\nMann–Whitney U (two-sided), Holm over all "
+       << "pairs of the report; "
           "A12 = P(a < b) + ½P(a = b), the chance that *a* gives the better value.\n\n"
           "| a | b | U | p | test | p (Holm) | A12 | effect | verdict (α = 0.05) |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& q : p["pairwise"])
       md << "| " << q["a"].get<std::string>() << " | " << q["b"].get<std::string>() << " | "
          << short_number(q["u"]) << " | " << p_text(q["p"]) << " | "
-         << (q["exact"].get<bool>() ? "exact" : "normal") << " | " << p_text(q["p_holm"])
-         << " | " << short_number(q["a12"]) << " | " << q["magnitude"].get<std::string>()
-         << " | " << q["verdict"].get<std::string>() << " |\n";
+         << (q["exact"].get<bool>() ? "exact" : "normal") << " | " << p_text(q["p_holm"]) << " | "
+         << short_number(q["a12"]) << " | " << q["magnitude"].get<std::string>() << " | "
+         << q["verdict"].get<std::string>() << " |\n";
   }
   md << "\n";
 }
@@ -252,7 +255,8 @@ void final_values_markdown(std::ostringstream& md, const json& s) {
         "Smaller is better. Quartiles by linear interpolation (R type 7); sd of one run is "
         "undefined.\n\n";
   if (s["problems"].size() > many_problems) {
-    md << s["problems"].size() << " problems: the per-problem tables (summaries, ERT, Mann–Whitney) "
+    md << s["problems"].size()
+       << " problems: the per-problem tables (summaries, ERT, Mann–Whitney) "
           "are in stats.json `problems`; the aggregated views above summarise them.\n\n";
     return;
   }
@@ -326,6 +330,5 @@ std::string markdown(const json& s, const ReportOutcome& outcome) {
   figures_markdown(md, outcome);
   return md.str();
 }
-
 
 }  // namespace optbench::report_detail

@@ -10,10 +10,10 @@
 #include <fstream>
 #include <thread>
 
-#include "optbench/harness/report_common.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/problems/report_sections.hpp"
+#include "../problems/report_sections.hpp"
+#include "report_common.hpp"
+#include "stats.hpp"
+#include "version.hpp"
 
 namespace optbench {
 
@@ -55,7 +55,6 @@ json run_context() {
     c["load_average"] = nullptr;
   return c;
 }
-
 
 // What was read, where and by which build: the fields before the problems.
 json stats_header(const Results& r) {
@@ -147,10 +146,10 @@ struct PenaltyRange {
 };
 
 // Statistics of one optimiser on one problem (its runs `indices`).
-json optimizer_stats(const Results& r, const std::string& opt, const std::vector<std::size_t>& indices,
-                     const ProblemFacts& f, const PenaltyScan& scan,
-                     const std::vector<double>& targets, PenaltyRange& range,
-                     std::vector<double>& values) {
+json optimizer_stats(const Results& r, const std::string& opt,
+                     const std::vector<std::size_t>& indices, const ProblemFacts& f,
+                     const PenaltyScan& scan, const std::vector<double>& targets,
+                     PenaltyRange& range, std::vector<double>& values) {
   std::vector<std::int64_t> used;
   double wall = 0;
   std::int64_t failed = 0;
@@ -268,7 +267,8 @@ void adjust_pairwise(json& problems) {
 
 // Friedman over problems with every optimiser present, on median finals
 // (out["friedman"], or null and out["friedman_note"] saying why not).
-void add_friedman(json& out, const json& problems, const std::vector<std::string>& optimizer_labels) {
+void add_friedman(json& out, const json& problems,
+                  const std::vector<std::string>& optimizer_labels) {
   std::vector<std::vector<double>> table;
   std::vector<std::string> blocks;
   for (const auto& pj : problems) {
@@ -315,7 +315,9 @@ void add_friedman(json& out, const json& problems, const std::vector<std::string
 }  // namespace
 }  // namespace report_detail
 
-nlohmann::json compute_report_stats(const std::filesystem::path& dir) { return compute_report_stats(load_results(dir)); }
+nlohmann::json compute_report_stats(const std::filesystem::path& dir) {
+  return compute_report_stats(load_results(dir));
+}
 
 nlohmann::json compute_report_stats(const LoadedResults& r) {
   using namespace report_detail;
@@ -326,8 +328,8 @@ nlohmann::json compute_report_stats(const LoadedResults& r) {
   const ProblemFactsByLabel facts = problem_facts_of_suite(r.suite);
   json problems = json::array();
   for (const auto& problem : r.suite.at("problems"))
-    problems.push_back(problem_stats(r, cells, problem, facts.at(problem.at("label")), cache,
-                                     optimizer_labels));
+    problems.push_back(
+        problem_stats(r, cells, problem, facts.at(problem.at("label")), cache, optimizer_labels));
   adjust_pairwise(problems);
   out["problems"] = problems;
   out["pairwise_holm_family"] = "all pairs on all problems";

@@ -2,7 +2,7 @@
 // results tables (results_table.hpp), hits.csv from the report's targets.
 #include <sstream>
 
-#include "optbench/harness/report_common.hpp"
+#include "report_common.hpp"
 
 namespace optbench {
 
@@ -20,8 +20,8 @@ std::string hits_csv(const Results& r, const Cells& cells) {
       if (rec.problem_label != label) continue;
       for (double t : targets) {
         const auto hit = first_hit(rec, t);
-        hits << rec.id() << "," << rec.problem_label << "," << rec.optimizer_label << ","
-             << rec.run << "," << number(t) << "," << (hit ? std::to_string(*hit) : "") << ","
+        hits << rec.id() << "," << rec.problem_label << "," << rec.optimizer_label << "," << rec.run
+             << "," << number(t) << "," << (hit ? std::to_string(*hit) : "") << ","
              << rec.result.evaluations << "\n";
       }
     }

@@ -1,8 +1,8 @@
-#include "optbench/harness/results_table.hpp"
+#include "results_table.hpp"
 
 #include <sstream>
 
-#include "optbench/problems/registry.hpp"
+#include "../problems/registry.hpp"
 
 namespace optbench {
 
@@ -58,21 +58,34 @@ ProblemFactsByLabel problem_facts_of_suite(const json& suite) {
 
 ResultsTable runs_table(const std::vector<RunRecord>& records, const ProblemFactsByLabel& facts) {
   ResultsTable t;
-  t.columns = {"run_id",     "problem",    "problem_name", "dimension",  "function",
-               "instance",   "optimizer",  "optimizer_name", "run",      "seed",
-               "best_value", "f_opt",      "precision",    "evaluations", "iterations",
-               "stop_reason", "failed_evaluations", "wall_seconds"};
+  t.columns = {"run_id",
+               "problem",
+               "problem_name",
+               "dimension",
+               "function",
+               "instance",
+               "optimizer",
+               "optimizer_name",
+               "run",
+               "seed",
+               "best_value",
+               "f_opt",
+               "precision",
+               "evaluations",
+               "iterations",
+               "stop_reason",
+               "failed_evaluations",
+               "wall_seconds"};
   for (const auto& rec : records) {
     const ProblemFacts& f = facts_for(facts, rec.problem_label);
     const std::optional<double> f_opt = f.f_opt ? f.f_opt : rec.f_opt;
-    t.rows.push_back({rec.id(), rec.problem_label, rec.problem_name, f.dimension,
-                      optional_cell(f.function), optional_cell(f.instance), rec.optimizer_label,
-                      rec.optimizer_name, std::int64_t{rec.run}, rec.seed, rec.result.best_value,
-                      optional_cell(f_opt),
-                      optional_cell(precision_of(rec.result.best_value, f_opt)),
-                      rec.result.evaluations, rec.result.iterations,
-                      std::string(to_string(rec.result.stop_reason)),
-                      rec.result.failed_evaluations, rec.wall_seconds});
+    t.rows.push_back(
+        {rec.id(), rec.problem_label, rec.problem_name, f.dimension, optional_cell(f.function),
+         optional_cell(f.instance), rec.optimizer_label, rec.optimizer_name, std::int64_t{rec.run},
+         rec.seed, rec.result.best_value, optional_cell(f_opt),
+         optional_cell(precision_of(rec.result.best_value, f_opt)), rec.result.evaluations,
+         rec.result.iterations, std::string(to_string(rec.result.stop_reason)),
+         rec.result.failed_evaluations, rec.wall_seconds});
   }
   return t;
 }

@@ -11,8 +11,8 @@
 #include <variant>
 #include <vector>
 
-#include "optbench/core/number_text.hpp"
-#include "optbench/harness/run_record.hpp"
+#include "../core/number_text.hpp"
+#include "run_record.hpp"
 
 namespace optbench {
 

@@ -1,4 +1,4 @@
-#include "optbench/harness/run_record.hpp"
+#include "run_record.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/harness/atomic_file.hpp"
+#include "../core/json_input.hpp"
+#include "../core/problem.hpp"
+#include "atomic_file.hpp"
 
 namespace optbench {
 
@@ -27,17 +27,17 @@ std::vector<double> as_std_vector(const Vector& x) {
 json run_result_to_json(const RunResult& r, std::optional<double> f_opt) {
   const FailureCounts& c = r.failure_counts;
   json out{{"best_value", r.best_value},
-          {"best_x", as_std_vector(r.best_x)},
-          {"evaluations", r.evaluations},
-          {"iterations", r.iterations},
-          {"stop_reason", to_string(r.stop_reason)},
-          {"failed_evaluations", r.failed_evaluations},
-          {"first_failure", r.first_failure},
-          {"failure_counts",
-           {{"exceptions", c.exceptions},
-            {"not_a_number", c.not_a_number},
-            {"infinite", c.infinite},
-            {"time_limit", c.time_limit}}}};
+           {"best_x", as_std_vector(r.best_x)},
+           {"evaluations", r.evaluations},
+           {"iterations", r.iterations},
+           {"stop_reason", to_string(r.stop_reason)},
+           {"failed_evaluations", r.failed_evaluations},
+           {"first_failure", r.first_failure},
+           {"failure_counts",
+            {{"exceptions", c.exceptions},
+             {"not_a_number", c.not_a_number},
+             {"infinite", c.infinite},
+             {"time_limit", c.time_limit}}}};
   if (const auto precision = precision_of(r.best_value, f_opt)) {
     out["f_opt"] = *f_opt;
     out["precision"] = *precision;
@@ -213,8 +213,7 @@ void write_run_record(const std::filesystem::path& path, const RunRecord& record
   write_file_atomically(path, run_record_to_json(record).dump() + "\n");
 }
 
-std::optional<RunRecord> read_run_record(const std::filesystem::path& path,
-                                         std::string* why_not) {
+std::optional<RunRecord> read_run_record(const std::filesystem::path& path, std::string* why_not) {
   std::ifstream in(path);
   if (!in) {
     if (why_not) *why_not = "absent";

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/termination.hpp"
-#include "optbench/harness/convergence.hpp"
+#include "../core/termination.hpp"
+#include "convergence.hpp"
 
 namespace optbench {
 

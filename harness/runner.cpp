@@ -1,4 +1,4 @@
-#include "optbench/harness/runner.hpp"
+#include "runner.hpp"
 
 #include <csignal>
 #include <exception>
@@ -10,9 +10,9 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/job_list.hpp"
+#include "../core/optimizer.hpp"
+#include "directory_lock.hpp"
+#include "job_list.hpp"
 
 namespace optbench {
 
@@ -82,22 +82,22 @@ RunnerSummary run_prepared(const PreparedRun& prepared, const Suite& suite,
 
 }  // namespace
 
-RunnerSummary run_suite_serially(const SuiteInstances& instances, const std::filesystem::path& out_dir,
-                                 const RunnerOptions& options, const JobHooks& hooks,
-                                 bool estimate_costs) {
+RunnerSummary run_suite_serially(const SuiteInstances& instances,
+                                 const std::filesystem::path& out_dir, const RunnerOptions& options,
+                                 const JobHooks& hooks, bool estimate_costs) {
   const PreparedRun prepared = prepare_run(instances.suite, out_dir, options, estimate_costs);
-  return run_prepared(prepared, instances.suite, out_dir, options,
-                      [&](RecordWriter& writer, StopFlags& flags) {
-                        const ExecutionPlace place{host_name(), 0};
-                        for (const Job& job : prepared.pending) {
-                          if (flags.stop()) break;
-                          const JobOutcome outcome = execute_job(instances, job, flags, place, hooks);
-                          if (outcome.abandoned)
-                            writer.abandoned();
-                          else
-                            writer.write(job, outcome);
-                        }
-                      });
+  return run_prepared(
+      prepared, instances.suite, out_dir, options, [&](RecordWriter& writer, StopFlags& flags) {
+        const ExecutionPlace place{host_name(), 0};
+        for (const Job& job : prepared.pending) {
+          if (flags.stop()) break;
+          const JobOutcome outcome = execute_job(instances, job, flags, place, hooks);
+          if (outcome.abandoned)
+            writer.abandoned();
+          else
+            writer.write(job, outcome);
+        }
+      });
 }
 
 RunnerSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir,

@@ -2,11 +2,11 @@
 // Runs a validated suite: every (problem, optimiser, run) with its derived
 // seed. This file is the threads back-end (one process, runs in parallel
 // with TBB); the MPI back-end (mpi_backend.hpp) and job-array shards share
-// its job list, job execution and record writer (job_list.hpp). The evaluator's own parallel_for runs
-// in the same task arena, so a machine's threads are shared between runs and
-// batch evaluations without oversubscription (TBB's work stealing fills idle
-// workers with either kind of task). Results do not depend on the thread
-// count: each run owns its random stream and evaluates in a fixed order.
+// its job list, job execution and record writer (job_list.hpp). The evaluator's own parallel_for
+// runs in the same task arena, so a machine's threads are shared between runs and batch evaluations
+// without oversubscription (TBB's work stealing fills idle workers with either kind of task).
+// Results do not depend on the thread count: each run owns its random stream and evaluates in a
+// fixed order.
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -15,20 +15,20 @@
 #include <string>
 #include <vector>
 
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/suite.hpp"
+#include "directory_lock.hpp"
+#include "run_record.hpp"
+#include "suite.hpp"
 
 namespace optbench {
 
 class Optimizer;
 
 struct RunnerOptions {
-  int threads = 0;       // 0: TBB's default (all cores)
+  int threads = 0;  // 0: TBB's default (all cores)
   // Skip runs whose file is complete and matches the suite; also accepts a
   // suite that only adds runs, optimisers or problems to the directory's.
   bool resume = false;
-  bool quiet = false;    // no progress output
+  bool quiet = false;  // no progress output
   // Selects runs: "problem", "problem/optimizer" or "problem/optimizer/run".
   std::vector<std::string> only;
   // Runs only this shard of the suite's jobs (job_list.hpp), under a shared
@@ -49,10 +49,10 @@ struct RunnerOptions {
 };
 
 struct RunnerSummary {
-  int selected = 0;     // runs selected by `only` (all when empty)
-  int skipped = 0;      // already complete (resume)
-  int completed = 0;    // run and written now
-  int abandoned = 0;    // stopped by an interrupt, not written
+  int selected = 0;   // runs selected by `only` (all when empty)
+  int skipped = 0;    // already complete (resume)
+  int completed = 0;  // run and written now
+  int abandoned = 0;  // stopped by an interrupt, not written
   // Runs that threw (optimiser bug, bad_alloc, ...): written with status
   // "failed" and the error; not counted in `completed`. `--resume` re-runs them.
   int failed = 0;
@@ -74,9 +74,8 @@ class SuiteInstances;
 // estimate when `estimate_costs` is false: it would evaluate the problems).
 // options.threads still bounds the parallel evaluation of each batch.
 RunnerSummary run_suite_serially(const SuiteInstances& instances,
-                                 const std::filesystem::path& out_dir,
-                                 const RunnerOptions& options, const JobHooks& hooks,
-                                 bool estimate_costs = false);
+                                 const std::filesystem::path& out_dir, const RunnerOptions& options,
+                                 const JobHooks& hooks, bool estimate_costs = false);
 
 // For the command line: how many runs failed, which (at most `max_listed`,
 // with their errors) and that `--resume` re-runs them; empty when none failed.

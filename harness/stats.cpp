@@ -1,4 +1,4 @@
-#include "optbench/harness/stats.hpp"
+#include "stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +38,7 @@ Summary summarize(std::vector<double> v) {
   double squares = 0;
   for (double x : v) squares += (x - s.mean) * (x - s.mean);
   s.sd = s.n > 1 ? std::sqrt(squares / static_cast<double>(s.n - 1))
-               : std::numeric_limits<double>::quiet_NaN();
+                 : std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 
@@ -58,7 +58,8 @@ TargetOutcome expected_running_time(double target,
       total += static_cast<double>(used[i]);
     }
   }
-  out.success_rate = out.runs ? static_cast<double>(out.successes) / static_cast<double>(out.runs) : 0;
+  out.success_rate =
+      out.runs ? static_cast<double>(out.successes) / static_cast<double>(out.runs) : 0;
   out.ert = out.successes ? total / static_cast<double>(out.successes)
                           : std::numeric_limits<double>::infinity();
   return out;

@@ -57,11 +57,11 @@ TargetOutcome expected_running_time(double target,
 std::vector<double> average_ranks(const std::vector<double>& values);
 
 struct MannWhitney {
-  double u = 0;         // U of the first sample: #(x > y) + 0.5 #(x == y)
-  double z = 0;         // normal score (0 for the exact test)
-  double p = 1;         // two-sided
+  double u = 0;  // U of the first sample: #(x > y) + 0.5 #(x == y)
+  double z = 0;  // normal score (0 for the exact test)
+  double p = 1;  // two-sided
   bool exact = false;
-  double a12 = 0.5;     // P(x < y) + 0.5 P(x == y): chance that x beats y
+  double a12 = 0.5;  // P(x < y) + 0.5 P(x == y): chance that x beats y
 };
 // Exact null distribution (counted, no ties, both samples <= exact_limit),
 // otherwise normal approximation with tie and continuity correction.
@@ -80,8 +80,8 @@ const char* a12_magnitude(double a12);
 std::vector<double> holm_adjust(const std::vector<double>& p);
 
 struct Friedman {
-  std::size_t blocks = 0;       // N (problems)
-  std::size_t treatments = 0;   // k (optimisers)
+  std::size_t blocks = 0;             // N (problems)
+  std::size_t treatments = 0;         // k (optimisers)
   std::vector<double> average_ranks;  // per treatment, 1 = best
   // Tie-corrected as scipy.stats.friedmanchisquare and R's friedman.test:
   // chi2 = chi2_uncorrected / C, C = 1 - sum over blocks and tie groups of

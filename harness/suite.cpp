@@ -1,4 +1,4 @@
-#include "optbench/harness/suite.hpp"
+#include "suite.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -12,13 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_reader.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/plugin.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../core/errors.hpp"
+#include "../core/json_reader.hpp"
+#include "../core/rng.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "json_io.hpp"
+#include "plugin.hpp"
 
 namespace optbench {
 
@@ -222,10 +222,10 @@ std::vector<SuitePlugin> load_suite_plugins(const JsonReader& list,
 
 Suite parse_suite(const json& document_json, const std::filesystem::path& base_dir, SuiteUse use) {
   const JsonReader document(document_json, "", "suite");
-  document.only_keys({"name", "description", "master_seed", "runs", "budget",
-                      "max_evaluation_seconds", "targets", "target_precisions", "problems",
-                      "optimizers", "plugins"},
-                     true);
+  document.only_keys(
+      {"name", "description", "master_seed", "runs", "budget", "max_evaluation_seconds", "targets",
+       "target_precisions", "problems", "optimizers", "plugins"},
+      true);
   Suite suite;
   // Plugins first: their problems and optimisers are validated below.
   if (const auto plugins = document.find("plugins"))
@@ -250,8 +250,9 @@ Suite parse_suite(const json& document_json, const std::filesystem::path& base_d
   if (!fixed && !per_dimension)
     budget.fail(".evaluations is required (or " + budget.path() + ".evaluations_per_dimension)");
   if (fixed && per_dimension)
-    budget.fail(": give either 'evaluations' (per run) or 'evaluations_per_dimension' "
-                "(per run and variable), not both");
+    budget.fail(
+        ": give either 'evaluations' (per run) or 'evaluations_per_dimension' "
+        "(per run and variable), not both");
   if (fixed) {
     suite.termination.max_evaluations = fixed->integer(1, std::int64_t{1} << 40);
   } else {
@@ -263,8 +264,7 @@ Suite parse_suite(const json& document_json, const std::filesystem::path& base_d
 
   if (const auto limit = document.find("max_evaluation_seconds")) {
     if (!limit->value().is_number())
-      limit->fail(" must be a number of seconds, got " + limit->type_name() + " " +
-                  limit->shown());
+      limit->fail(" must be a number of seconds, got " + limit->type_name() + " " + limit->shown());
     const double seconds = limit->value().get<double>();
     // JSON has no NaN or infinity literal, but an overflowing literal is
     // rejected by the parser and a huge one is still finite: check anyway.
@@ -286,7 +286,8 @@ Suite parse_suite(const json& document_json, const std::filesystem::path& base_d
     p.only_keys({"label", "name", "options", "grid", "targets", "target_precisions", "evaluations"},
                 true);
     std::int64_t evaluations = 0;  // this entry's own budget, if given
-    if (const auto own = p.find("evaluations")) evaluations = own->integer(1, std::int64_t{1} << 40);
+    if (const auto own = p.find("evaluations"))
+      evaluations = own->integer(1, std::int64_t{1} << 40);
     const std::string name = p.at("name").string();
     const json options = p.has("options") ? p.at("options").object().value() : json::object();
     if (p.has("targets") && p.has("target_precisions"))
@@ -311,32 +312,39 @@ Suite parse_suite(const json& document_json, const std::filesystem::path& base_d
       SuiteProblem sp;
       sp.name = name;
       const json label = grid_label(label_template, point);
-      sp.label = require_label(JsonReader(label, "", where + (p.has("label") ? ".label" : ".name")));
+      sp.label =
+          require_label(JsonReader(label, "", where + (p.has("label") ? ".label" : ".name")));
       if (!problem_labels.insert(sp.label).second)
         throw ConfigError(where + ".label = '" + sp.label +
                           "' is used twice; give each problem instance its own label");
       std::unique_ptr<Problem> problem;
       try {
         const auto& registry = problem_registry();
-        problem = validate_entry(registry, sp.name,
-                                 use == SuiteUse::run && registry.contains(sp.name)
-                                     ? resolve_option_paths(registry.find(sp.name), instance_options,
-                                                            base_dir, where + ".options")
-                                     : instance_options,
-                                 path + ".name", where + ".options");
+        problem =
+            validate_entry(registry, sp.name,
+                           use == SuiteUse::run && registry.contains(sp.name)
+                               ? resolve_option_paths(registry.find(sp.name), instance_options,
+                                                      base_dir, where + ".options")
+                               : instance_options,
+                           path + ".name", where + ".options");
       } catch (const ConfigError& e) {
         if (use != SuiteUse::results) throw;
         if (suite.evaluations_per_dimension > 0 && evaluations == 0)
-          throw ConfigError(where + ": the budget per dimension needs the problem's dimension, "
-                            "and it cannot be built here (" + e.what() + ")");
+          throw ConfigError(where +
+                            ": the budget per dimension needs the problem's dimension, "
+                            "and it cannot be built here (" +
+                            e.what() + ")");
         if (!precisions.empty())
-          throw ConfigError(where + ".target_precisions need the problem's optimum, and it "
-                            "cannot be built here (" + e.what() + ")");
+          throw ConfigError(where +
+                            ".target_precisions need the problem's optimum, and it "
+                            "cannot be built here (" +
+                            e.what() + ")");
       }
       sp.options = std::move(instance_options);
       if (problem) {
         sp.dimension = static_cast<std::int64_t>(problem->dimension());
-      } else if (sp.options.contains("dimension") && sp.options.at("dimension").is_number_integer()) {
+      } else if (sp.options.contains("dimension") &&
+                 sp.options.at("dimension").is_number_integer()) {
         sp.dimension = sp.options.at("dimension").get<std::int64_t>();
       }
       sp.max_evaluations = evaluations > 0 ? evaluations
@@ -385,8 +393,8 @@ Suite load_suite_file(const std::filesystem::path& path) {
   const std::string field = "suite file '" + path.string() + "'";
   const json document = parse_json_text(field, read_text_file(field, path));
   try {
-    return parse_suite(document, path.parent_path().empty() ? std::filesystem::path(".")
-                                                            : path.parent_path());
+    return parse_suite(
+        document, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
   } catch (const ConfigError& e) {
     throw ConfigError("suite file '" + path.string() + "': " + e.what());
   }
@@ -395,10 +403,8 @@ Suite load_suite_file(const std::filesystem::path& path) {
 json suite_to_json(const Suite& suite) {
   json problems = json::array();
   for (const auto& p : suite.problems) {
-    json entry{{"label", p.label},
-               {"name", p.name},
-               {"options", p.options},
-               {"targets", p.targets}};
+    json entry{
+        {"label", p.label}, {"name", p.name}, {"options", p.options}, {"targets", p.targets}};
     // Per-problem budgets only where they differ from budget.evaluations (so
     // results directories of fixed-budget suites still match on --resume).
     if (p.max_evaluations != suite.termination.max_evaluations)
@@ -407,16 +413,18 @@ json suite_to_json(const Suite& suite) {
   }
   json optimizers = json::array();
   for (const auto& o : suite.optimizers)
-    optimizers.push_back(
-        {{"label", o.label}, {"name", o.name}, {"parameters", o.parameters}});
+    optimizers.push_back({{"label", o.label}, {"name", o.name}, {"parameters", o.parameters}});
   json budget{{"evaluations", suite.termination.max_evaluations}};
   if (suite.evaluations_per_dimension > 0)  // per problem: problems[i].evaluations
     budget = {{"evaluations", nullptr},
               {"evaluations_per_dimension", suite.evaluations_per_dimension}};
   if (suite.termination.max_iterations) budget["iterations"] = *suite.termination.max_iterations;
-  json canonical{{"name", suite.name},         {"description", suite.description},
-                 {"master_seed", suite.master_seed}, {"runs", suite.runs},
-                 {"budget", budget},           {"problems", problems},
+  json canonical{{"name", suite.name},
+                 {"description", suite.description},
+                 {"master_seed", suite.master_seed},
+                 {"runs", suite.runs},
+                 {"budget", budget},
+                 {"problems", problems},
                  {"optimizers", optimizers}};
   // Only when set, so results directories written before the field existed
   // still match their suite on --resume.
@@ -424,7 +432,8 @@ json suite_to_json(const Suite& suite) {
     canonical["max_evaluation_seconds"] = suite.max_evaluation_seconds;
   if (!suite.plugins.empty()) {
     json plugins = json::array();
-    for (const auto& p : suite.plugins) plugins.push_back({{"file", p.file}, {"path", p.path.string()}});
+    for (const auto& p : suite.plugins)
+      plugins.push_back({{"file", p.file}, {"path", p.path.string()}});
     canonical["plugins"] = plugins;
   }
   return canonical;
@@ -453,7 +462,8 @@ void require_equal(const json& stored, const json& candidate, const char* key,
   const json& b = candidate.contains(key) ? candidate.at(key) : none;
   if (a != b)
     throw ConfigError(field + " differs from the results directory's suite (" + shown(a) +
-                      " there, " + shown(b) + " here): its run files would no longer belong "
+                      " there, " + shown(b) +
+                      " here): its run files would no longer belong "
                       "to this suite; use a new output directory");
 }
 
@@ -466,7 +476,8 @@ void require_kept(const json& stored, const json& candidate, const char* key,
     const std::string where = std::string("suite.") + key + "['" + label + "']";
     const json* now = find_labelled(candidate.at(key), label);
     if (!now)
-      throw ConfigError(where + " is in the results directory's suite but not in this one: a "
+      throw ConfigError(where +
+                        " is in the results directory's suite but not in this one: a "
                         "grown suite may add problems and optimisers, not drop them");
     for (const char* field : fields) require_equal(entry, *now, field, where + "." + field);
   }
@@ -481,15 +492,17 @@ bool same_experiment(const json& stored, const json& candidate) {
 void check_suite_extends(const json& stored_in, const json& candidate_in) {
   const json stored = experiment_of(stored_in), candidate = experiment_of(candidate_in);
   if (!stored.is_object() || !stored.contains("problems") || !stored.contains("optimizers"))
-    throw ConfigError("the results directory's suite.json is not a suite; use a new output "
-                      "directory");
+    throw ConfigError(
+        "the results directory's suite.json is not a suite; use a new output "
+        "directory");
   for (const char* key : {"name", "master_seed", "budget", "max_evaluation_seconds"})
     require_equal(stored, candidate, key, std::string("suite.") + key);
   const std::int64_t runs_then = stored.value("runs", std::int64_t{0});
   const std::int64_t runs_now = candidate.value("runs", std::int64_t{0});
   if (runs_now < runs_then)
     throw ConfigError("suite.runs = " + std::to_string(runs_now) + " is less than the " +
-                      std::to_string(runs_then) + " of the results directory's suite: a grown "
+                      std::to_string(runs_then) +
+                      " of the results directory's suite: a grown "
                       "suite may add runs, not drop them");
   require_kept(stored, candidate, "problems", {"name", "options", "evaluations"});
   require_kept(stored, candidate, "optimizers", {"name", "parameters"});

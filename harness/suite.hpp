@@ -13,16 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/termination.hpp"
+#include "../core/problem.hpp"
+#include "../core/termination.hpp"
 
 namespace optbench {
 
 struct SuiteProblem {
-  std::string label;  // unique in the suite; names result folders
-  std::string name;   // registry name
+  std::string label;                                  // unique in the suite; names result folders
+  std::string name;                                   // registry name
   nlohmann::json options = nlohmann::json::object();  // as given (a grid point's values merged in)
-  std::vector<double> targets;                // absolute values for ERT / ECDF
+  std::vector<double> targets;                        // absolute values for ERT / ECDF
   // This problem's evaluation budget per run: budget.evaluations, or
   // budget.evaluations_per_dimension times the problem's dimension.
   std::int64_t max_evaluations = 0;
@@ -42,8 +42,8 @@ struct SuiteOptimizer {
 // A shared library the suite loads (harness/plugin.hpp) before its problems
 // and optimisers are validated.
 struct SuitePlugin {
-  std::string file;             // as written in the suite file
-  std::filesystem::path path;   // resolved (relative to the suite file) and canonical
+  std::string file;            // as written in the suite file
+  std::filesystem::path path;  // resolved (relative to the suite file) and canonical
 };
 
 struct Suite {

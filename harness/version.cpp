@@ -1,4 +1,4 @@
-#include "optbench/harness/version.hpp"
+#include "version.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,9 +19,7 @@ namespace detail {
 extern const char* const git_commit;
 }  // namespace detail
 
-std::string version_string() {
-  return std::string(OPTBENCH_VERSION) + "+" + detail::git_commit;
-}
+std::string version_string() { return std::string(OPTBENCH_VERSION) + "+" + detail::git_commit; }
 
 nlohmann::json build_info() {
   std::string compiler;

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/core/types.hpp"
+#include "../core/errors.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/parameters.hpp"
+#include "../core/rng.hpp"
+#include "../core/types.hpp"
 
 namespace optbench {
 
@@ -94,8 +94,8 @@ void evolve_generations(Evaluator& evaluator, const Population& batch, Eigen::Ve
 // A "population" parameter where 0 means a size derived from the dimension:
 // any other value below `minimum` is a ConfigError naming the optimiser, the
 // value and `why` the minimum is needed.
-inline void require_population(const Parameters& params, const std::string& optimizer,
-                               long minimum, const std::string& why) {
+inline void require_population(const Parameters& params, const std::string& optimizer, long minimum,
+                               const std::string& why) {
   const long population = params.integer("population");
   if (population != 0 && population < minimum)
     throw ConfigError(optimizer + ".population = " + std::to_string(population) +

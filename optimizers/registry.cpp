@@ -1,14 +1,14 @@
-#include "optbench/optimizers/registry.hpp"
+#include "registry.hpp"
 
-#include "optbench/optimizers/abc/abc.hpp"
-#include "optbench/optimizers/cmaes/cmaes.hpp"
-#include "optbench/optimizers/de/de.hpp"
-#include "optbench/optimizers/ga/ga.hpp"
-#include "optbench/optimizers/jade/jade.hpp"
-#include "optbench/optimizers/jde/jde.hpp"
-#include "optbench/optimizers/lshade/lshade.hpp"
-#include "optbench/optimizers/pso/pso.hpp"
-#include "optbench/optimizers/random/random_search.hpp"
+#include "abc/abc.hpp"
+#include "cmaes/cmaes.hpp"
+#include "de/de.hpp"
+#include "ga/ga.hpp"
+#include "jade/jade.hpp"
+#include "jde/jde.hpp"
+#include "lshade/lshade.hpp"
+#include "pso/pso.hpp"
+#include "random/random_search.hpp"
 
 namespace optbench {
 namespace {

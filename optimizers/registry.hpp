@@ -2,8 +2,8 @@
 // Every optimiser optbench knows, by name: the built-in ones (registry.cpp)
 // and any added from outside this tree, by a program linking optbench
 // (register_optimizer or OPTBENCH_REGISTER_OPTIMIZER) or by a plugin.
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/registry.hpp"
+#include "../core/optimizer.hpp"
+#include "../core/registry.hpp"
 
 namespace optbench {
 
@@ -27,8 +27,8 @@ struct OptimizerRegistration {
 #define OPTBENCH_REGISTRY_CONCAT2(a, b) a##b
 #define OPTBENCH_REGISTRY_CONCAT(a, b) OPTBENCH_REGISTRY_CONCAT2(a, b)
 // OPTBENCH_REGISTER_OPTIMIZER(entry-expression) at namespace scope.
-#define OPTBENCH_REGISTER_OPTIMIZER(entry)                                              \
-  static const ::optbench::OptimizerRegistration OPTBENCH_REGISTRY_CONCAT(              \
-      optbench_optimizer_registration_, __LINE__) {                                     \
-    entry                                                                               \
+#define OPTBENCH_REGISTER_OPTIMIZER(entry)                                 \
+  static const ::optbench::OptimizerRegistration OPTBENCH_REGISTRY_CONCAT( \
+      optbench_optimizer_registration_, __LINE__) {                        \
+    entry                                                                  \
   }

@@ -1,11 +1,11 @@
-#include "optbench/problems/registry.hpp"
+#include "registry.hpp"
 
-#include "optbench/problems/bbob/bbob.hpp"
-#include "optbench/problems/classic/functions.hpp"
-#include "optbench/problems/command/command_problem.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
-#include "optbench/problems/lqi/lqi_problem.hpp"
-#include "optbench/problems/sysid/sysid_problem.hpp"
+#include "bbob/bbob.hpp"
+#include "classic/functions.hpp"
+#include "command/command_problem.hpp"
+#include "helicopter/problem.hpp"
+#include "lqi/lqi_problem.hpp"
+#include "sysid/sysid_problem.hpp"
 
 namespace optbench {
 namespace {

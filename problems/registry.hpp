@@ -3,8 +3,8 @@
 // built-in families (registry.cpp) and any added from outside this tree, by a
 // program linking optbench (register_problem or OPTBENCH_REGISTER_PROBLEM) or
 // by a plugin.
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
+#include "../core/problem.hpp"
+#include "../core/registry.hpp"
 
 namespace optbench {
 
@@ -22,8 +22,8 @@ struct ProblemRegistration {
 #define OPTBENCH_PROBLEM_CONCAT2(a, b) a##b
 #define OPTBENCH_PROBLEM_CONCAT(a, b) OPTBENCH_PROBLEM_CONCAT2(a, b)
 // OPTBENCH_REGISTER_PROBLEM(entry-expression) at namespace scope.
-#define OPTBENCH_REGISTER_PROBLEM(entry)                                                \
-  static const ::optbench::ProblemRegistration OPTBENCH_PROBLEM_CONCAT(                 \
-      optbench_problem_registration_, __LINE__) {                                       \
-    entry                                                                               \
+#define OPTBENCH_REGISTER_PROBLEM(entry)                                \
+  static const ::optbench::ProblemRegistration OPTBENCH_PROBLEM_CONCAT( \
+      optbench_problem_registration_, __LINE__) {                       \
+    entry                                                               \
   }

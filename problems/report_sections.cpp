@@ -1,9 +1,9 @@
-#include "optbench/problems/report_sections.hpp"
+#include "report_sections.hpp"
 
 #include <algorithm>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/control_report/section.hpp"
+#include "../core/errors.hpp"
+#include "control_report/section.hpp"
 
 namespace optbench {
 namespace {

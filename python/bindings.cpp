@@ -10,9 +10,9 @@
 
 #include <pybind11/stl.h>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/python/bindings.hpp"
+#include "../core/errors.hpp"
+#include "../harness/version.hpp"
+#include "bindings.hpp"
 
 namespace optbench::python {
 
@@ -95,7 +95,8 @@ Population population_from(py::handle value, Eigen::Index dimension) {
   if (a.ndim() != 2 || a.shape(1) != dimension)
     throw ConfigError("candidates: expected shape (n, " + std::to_string(dimension) + ")");
   Population p(dimension, a.shape(0));
-  if (a.size() > 0) std::memcpy(p.data(), a.data(), sizeof(double) * static_cast<std::size_t>(a.size()));
+  if (a.size() > 0)
+    std::memcpy(p.data(), a.data(), sizeof(double) * static_cast<std::size_t>(a.size()));
   return p;
 }
 
@@ -124,8 +125,9 @@ PYBIND11_MODULE(_optbench, m) {
     }
   });
 
-  m.def("build_info", [] { return from_json(build_info()); },
-        "Version, git commit, compiler, build type and SIMD level of this build.");
+  m.def(
+      "build_info", [] { return from_json(build_info()); },
+      "Version, git commit, compiler, build type and SIMD level of this build.");
 
   bind_problems(m);
   bind_optimizers(m);

@@ -11,16 +11,16 @@
 #include <type_traits>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 #include <tbb/global_control.h>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/core/types.hpp"
-#include "optbench/python/dict_fields.hpp"
+#include "../core/optimizer.hpp"
+#include "../core/parameters.hpp"
+#include "../core/types.hpp"
+#include "dict_fields.hpp"
 
 namespace optbench::python {
 
@@ -53,9 +53,10 @@ void limit_threads(std::optional<tbb::global_control>& limit, int threads);
 // A registry's entries as a list of {name, summary, parameters}.
 py::list registry_list(const auto& registry) {
   using Entry = std::decay_t<decltype(*registry.entries().begin())>;
-  const auto fields = dict_fields(
-      DictField{"name", &Entry::name}, DictField{"summary", &Entry::summary},
-      DictField{"parameters", [](const Entry& e) { return from_json(specs_to_json(e.parameters)); }});
+  const auto fields =
+      dict_fields(DictField{"name", &Entry::name}, DictField{"summary", &Entry::summary},
+                  DictField{"parameters",
+                            [](const Entry& e) { return from_json(specs_to_json(e.parameters)); }});
   py::list out;
   for (const auto& e : registry.entries()) out.append(to_dict(e, fields));
   return out;

@@ -16,24 +16,27 @@
 
 #include <pybind11/stl.h>
 
-#include "optbench/core/ask_tell.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/core/termination.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/python/bindings.hpp"
+#include "../core/ask_tell.hpp"
+#include "../core/errors.hpp"
+#include "../core/optimizer.hpp"
+#include "../core/problem.hpp"
+#include "../core/termination.hpp"
+#include "../optimizers/registry.hpp"
+#include "bindings.hpp"
 
 namespace optbench::python {
 
 namespace {
 
-const auto run_result_fields = dict_fields(
-    DictField{"best_x", [](const RunResult& r) { return to_numpy(r.best_x); }},
-    DictField{"best_value", &RunResult::best_value}, DictField{"evaluations", &RunResult::evaluations},
-    DictField{"iterations", &RunResult::iterations},
-    DictField{"stop_reason", [](const RunResult& r) { return std::string(to_string(r.stop_reason)); }},
-    DictField{"failures", &RunResult::failed_evaluations}, DictField{"first_failure", &RunResult::first_failure});
+const auto run_result_fields =
+    dict_fields(DictField{"best_x", [](const RunResult& r) { return to_numpy(r.best_x); }},
+                DictField{"best_value", &RunResult::best_value},
+                DictField{"evaluations", &RunResult::evaluations},
+                DictField{"iterations", &RunResult::iterations},
+                DictField{"stop_reason",
+                          [](const RunResult& r) { return std::string(to_string(r.stop_reason)); }},
+                DictField{"failures", &RunResult::failed_evaluations},
+                DictField{"first_failure", &RunResult::first_failure});
 
 // Owns the optimiser for as long as the run (declared first: destroyed last).
 class PyAskTell {
@@ -64,10 +67,11 @@ class PyAskTell {
       py::gil_scoped_release release;
       batch = &run_->ask();
     }
-    py::array_t<double> out({static_cast<py::ssize_t>(batch->cols()),
-                             static_cast<py::ssize_t>(dimension_)});
+    py::array_t<double> out(
+        {static_cast<py::ssize_t>(batch->cols()), static_cast<py::ssize_t>(dimension_)});
     if (batch->size() > 0)
-      std::memcpy(out.mutable_data(), batch->data(), sizeof(double) * static_cast<std::size_t>(batch->size()));
+      std::memcpy(out.mutable_data(), batch->data(),
+                  sizeof(double) * static_cast<std::size_t>(batch->size()));
     pending_ = batch->cols();
     return out;
   }
@@ -103,11 +107,11 @@ class PyAskTell {
   std::unique_ptr<AskTell> run_;
 };
 
-std::shared_ptr<const Optimizer> optimizer_from(const py::object& optimizer, const py::object& params) {
+std::shared_ptr<const Optimizer> optimizer_from(const py::object& optimizer,
+                                                const py::object& params) {
   if (py::isinstance<py::str>(optimizer))
     return optimizer_registry().make(optimizer.cast<std::string>(), to_json(params, "params"));
-  if (!params.is_none())
-    throw ConfigError("params: only with an optimiser given by name");
+  if (!params.is_none()) throw ConfigError("params: only with an optimiser given by name");
   try {
     return optimizer.cast<std::shared_ptr<Optimizer>>();
   } catch (const py::cast_error&) {
@@ -124,10 +128,10 @@ void bind_ask_tell(py::module_& m) {
       "one per row), tell(values) returns their n values, until done(); result() is the run's "
       "outcome. Same seed and told values give bit-identical candidates and result; telling a "
       "problem's values reproduces optbench.optimize on that problem.")
-      .def(py::init([](const py::object& optimizer, const py::object& lower, const py::object& upper,
-                       std::int64_t budget, std::uint64_t seed, const py::object& params,
-                       std::optional<double> target, std::optional<std::int64_t> iterations,
-                       std::string name) {
+      .def(py::init([](const py::object& optimizer, const py::object& lower,
+                       const py::object& upper, std::int64_t budget, std::uint64_t seed,
+                       const py::object& params, std::optional<double> target,
+                       std::optional<std::int64_t> iterations, std::string name) {
              Bounds bounds{vector_from(lower, "lower"), vector_from(upper, "upper")};
              if (bounds.lower.size() != bounds.upper.size())
                throw ConfigError("lower and upper differ in size (" +
@@ -135,8 +139,8 @@ void bind_ask_tell(py::module_& m) {
                                  std::to_string(bounds.upper.size()) + ")");
              for (Eigen::Index i = 0; i < bounds.lower.size(); ++i)
                if (!(bounds.lower(i) <= bounds.upper(i)))
-                 throw ConfigError("bounds: lower[" + std::to_string(i) + "] = " +
-                                   std::to_string(bounds.lower(i)) + " is above upper[" +
+                 throw ConfigError("bounds: lower[" + std::to_string(i) +
+                                   "] = " + std::to_string(bounds.lower(i)) + " is above upper[" +
                                    std::to_string(i) + "] = " + std::to_string(bounds.upper(i)));
              Termination termination;
              termination.max_evaluations = budget;
@@ -163,15 +167,16 @@ void bind_ask_tell(py::module_& m) {
       .def("tell", &PyAskTell::tell, py::arg("values"),
            "The n values of the last ask(), in row order; NaN/inf are failed evaluations "
            "(penalised and counted as optbench does).")
-      .def("done", &PyAskTell::done, "True once the optimiser has stopped (budget, target, iterations).")
+      .def("done", &PyAskTell::done,
+           "True once the optimiser has stopped (budget, target, iterations).")
       .def("result", &PyAskTell::result,
            "The run's outcome (waits until done): best_x, best_value, evaluations, iterations, "
            "stop_reason, failures, first_failure.")
       .def_property_readonly("dimension", &PyAskTell::dimension)
       .def_property_readonly("optimizer", [](const PyAskTell& a) { return a.optimizer().name(); })
       .def("__repr__", [](const PyAskTell& a) {
-        return "<optbench.AskTell '" + a.optimizer().name() + "' D=" +
-               std::to_string(a.dimension()) + ">";
+        return "<optbench.AskTell '" + a.optimizer().name() +
+               "' D=" + std::to_string(a.dimension()) + ">";
       });
 }
 

@@ -8,10 +8,10 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "optbench/control/control.hpp"
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/python/bindings.hpp"
+#include "../control/control.hpp"
+#include "../problems/helicopter/design.hpp"
+#include "../problems/helicopter/model.hpp"
+#include "bindings.hpp"
 
 namespace optbench::python {
 
@@ -22,13 +22,15 @@ using control::Matrix;
 using control::CareSolution;
 using control::StateSpace;
 
-constexpr auto care_fields = dict_fields(
-    DictField{"P", &CareSolution::P}, DictField{"relative_residual", &CareSolution::relative_residual},
-    DictField{"closed_loop_max_real", &CareSolution::closed_loop_max_real},
-    DictField{"sign_iterations", &CareSolution::sign_iterations},
-    DictField{"refinement_steps", &CareSolution::refinement_steps});
-constexpr auto state_space_fields = dict_fields(DictField{"A", &StateSpace::A}, DictField{"B", &StateSpace::B},
-                                                DictField{"C", &StateSpace::C}, DictField{"D", &StateSpace::D});
+constexpr auto care_fields =
+    dict_fields(DictField{"P", &CareSolution::P},
+                DictField{"relative_residual", &CareSolution::relative_residual},
+                DictField{"closed_loop_max_real", &CareSolution::closed_loop_max_real},
+                DictField{"sign_iterations", &CareSolution::sign_iterations},
+                DictField{"refinement_steps", &CareSolution::refinement_steps});
+constexpr auto state_space_fields =
+    dict_fields(DictField{"A", &StateSpace::A}, DictField{"B", &StateSpace::B},
+                DictField{"C", &StateSpace::C}, DictField{"D", &StateSpace::D});
 
 py::dict care_dict(const CareSolution& s) { return to_dict(s, care_fields); }
 
@@ -57,9 +59,10 @@ heli::Model model_from(const py::object& model) {
     if (!document.contains("format")) document["format"] = "optbench-helicopter-model/1";
     return heli::model_from_json(document, "model (Python dict)");
   }
-  throw ConfigError("model: expected None (the built-in Mettler R-50), a model file path or a "
-                    "model dict (as helicopter.default_model() returns), got " +
-                    py::repr(model).cast<std::string>());
+  throw ConfigError(
+      "model: expected None (the built-in Mettler R-50), a model file path or a "
+      "model dict (as helicopter.default_model() returns), got " +
+      py::repr(model).cast<std::string>());
 }
 
 heli::Weights weights_from(const py::object& z, const py::object& weights) {
@@ -93,7 +96,9 @@ const auto fitness_fields = dict_fields(
 const auto step_response_fields = dict_fields(
     DictField{"time", &heli::StepResponse::time}, DictField{"states", &heli::StepResponse::states},
     DictField{"position",
-              [](const heli::StepResponse& s) { return Matrix(s.states.middleRows(heli::position_offset, 3)); }},
+              [](const heli::StepResponse& s) {
+                return Matrix(s.states.middleRows(heli::position_offset, 3));
+              }},
     DictField{"inputs", &heli::StepResponse::inputs});
 constexpr auto loop_recovery_fields = dict_fields(
     DictField{"omega", &heli::LoopRecovery::omega}, DictField{"loop", &heli::LoopRecovery::loop},
@@ -104,7 +109,8 @@ py::dict fitness_dict(const heli::Fitness& f) { return to_dict(f, fitness_fields
 // After the filter's Riccati solution (care_fields).
 const auto lqg_fields = dict_fields(
     DictField{"L", &heli::LqgController::L},
-    DictField{"controller", [](const heli::LqgController& c) { return state_space_dict(c.controller); }},
+    DictField{"controller",
+              [](const heli::LqgController& c) { return state_space_dict(c.controller); }},
     DictField{"k_lqg", [](const heli::LqgController& c) { return state_space_dict(c.k_lqg); }});
 
 }  // namespace
@@ -184,42 +190,54 @@ void bind_helicopter(py::module_& parent) {
   m.attr("closed_loop_states") = heli::closed_loop_states;
   m.attr("position_offset") = heli::position_offset;
 
-  m.def("default_model", [] { return from_json(heli::model_to_json(heli::mettler_r50())); },
-        "The built-in Mettler R-50 hover model as a model dict.");
   m.def(
-      "load_model", [](const py::object& path) { return from_json(heli::model_to_json(model_from(path))); },
+      "default_model", [] { return from_json(heli::model_to_json(heli::mettler_r50())); },
+      "The built-in Mettler R-50 hover model as a model dict.");
+  m.def(
+      "load_model",
+      [](const py::object& path) { return from_json(heli::model_to_json(model_from(path))); },
       py::arg("path"), "A model file (optbench-helicopter-model/1) as a model dict.");
 
   py::class_<PyDesign, std::shared_ptr<PyDesign>>(
       m, "Design",
       "One controller design. Matrices are numpy arrays; status is 'ok' or why a step failed "
       "(the matrices of the steps before it are filled in).")
-      .def_property_readonly("status", [](const PyDesign& d) { return heli::to_string(d.design.status); })
+      .def_property_readonly("status",
+                             [](const PyDesign& d) { return heli::to_string(d.design.status); })
       .def_property_readonly("failure", [](const PyDesign& d) { return d.design.failure; })
-      .def_property_readonly("weights", [](const PyDesign& d) {
-        return std::vector<double>(d.weights.n.begin(), d.weights.n.end());
-      })
-      .def_property_readonly("model", [](const PyDesign& d) { return from_json(heli::model_to_json(d.model)); })
+      .def_property_readonly("weights",
+                             [](const PyDesign& d) {
+                               return std::vector<double>(d.weights.n.begin(), d.weights.n.end());
+                             })
+      .def_property_readonly(
+          "model", [](const PyDesign& d) { return from_json(heli::model_to_json(d.model)); })
       .def_property_readonly("A_bar", [](const PyDesign& d) { return d.design.A_bar; })
       .def_property_readonly("B_bar", [](const PyDesign& d) { return d.design.B_bar; })
       .def_property_readonly("K", [](const PyDesign& d) { return d.design.K; })
       .def_property_readonly("K_x", [](const PyDesign& d) { return d.design.K_x; })
       .def_property_readonly("K_i", [](const PyDesign& d) { return d.design.K_i; })
       .def_property_readonly("P_inner", [](const PyDesign& d) { return d.design.P_inner; })
-      .def_property_readonly("inner_residual", [](const PyDesign& d) { return d.design.inner_residual; })
-      .def_property_readonly("inner_max_real", [](const PyDesign& d) { return d.design.inner_max_real; })
+      .def_property_readonly("inner_residual",
+                             [](const PyDesign& d) { return d.design.inner_residual; })
+      .def_property_readonly("inner_max_real",
+                             [](const PyDesign& d) { return d.design.inner_max_real; })
       .def_property_readonly("F", [](const PyDesign& d) { return d.design.F_gain; })
       .def_property_readonly("P_outer", [](const PyDesign& d) { return d.design.P_outer; })
-      .def_property_readonly("outer_residual", [](const PyDesign& d) { return d.design.outer_residual; })
-      .def_property_readonly("outer_max_real", [](const PyDesign& d) { return d.design.outer_max_real; })
+      .def_property_readonly("outer_residual",
+                             [](const PyDesign& d) { return d.design.outer_residual; })
+      .def_property_readonly("outer_max_real",
+                             [](const PyDesign& d) { return d.design.outer_max_real; })
       .def_property_readonly("G_a", [](const PyDesign& d) { return d.design.G_a; })
-      .def_property_readonly("G_a_condition", [](const PyDesign& d) { return d.design.G_a_condition; })
+      .def_property_readonly("G_a_condition",
+                             [](const PyDesign& d) { return d.design.G_a_condition; })
       .def_property_readonly("A_closed", [](const PyDesign& d) { return d.design.A_closed; })
       .def_property_readonly("B_closed", [](const PyDesign& d) { return d.design.B_closed; })
       .def_property_readonly("C_input", [](const PyDesign& d) { return d.design.C_input; })
-      .def_property_readonly("eigenvalues",
-                             [](const PyDesign& d) { return Eigen::VectorXcd(d.design.closed_loop_eigenvalues); })
-      .def_property_readonly("max_real_eig", [](const PyDesign& d) { return d.design.max_real_eig; })
+      .def_property_readonly(
+          "eigenvalues",
+          [](const PyDesign& d) { return Eigen::VectorXcd(d.design.closed_loop_eigenvalues); })
+      .def_property_readonly("max_real_eig",
+                             [](const PyDesign& d) { return d.design.max_real_eig; })
       .def_property_readonly("stable", [](const PyDesign& d) { return d.design.stable; })
       .def("__repr__", [](const PyDesign& d) {
         return "<optbench.helicopter.Design status=" + heli::to_string(d.design.status) +
@@ -262,10 +280,12 @@ void bind_helicopter(py::module_& parent) {
   m.def(
       "step_response",
       [](const PyDesign& d, int axis, double duration, double dt) {
-        if (axis < 0 || axis > 2) throw ConfigError("axis = " + std::to_string(axis) + " must be 0 (N), 1 (E) or 2 (D)");
+        if (axis < 0 || axis > 2)
+          throw ConfigError("axis = " + std::to_string(axis) + " must be 0 (N), 1 (E) or 2 (D)");
         if (d.design.status != heli::DesignStatus::ok)
           throw ConfigError("step_response: the design failed (" + d.design.failure + ")");
-        if (!(duration > 0.0) || !(dt > 0.0) || !std::isfinite(duration) || !std::isfinite(dt) || dt > duration)
+        if (!(duration > 0.0) || !(dt > 0.0) || !std::isfinite(duration) || !std::isfinite(dt) ||
+            dt > duration)
           throw ConfigError("duration, dt: need 0 < dt <= duration");
         heli::StepResponse s;
         {
@@ -293,7 +313,8 @@ void bind_helicopter(py::module_& parent) {
       "inner_plant", [](const PyDesign& d) { return state_space_dict(heli::inner_plant(d.model)); },
       py::arg("design"), "G(s): inputs [lat lon ped], outputs [phi theta psi], as A, B, C, D.");
   m.def(
-      "target_loop", [](const PyDesign& d) { return state_space_dict(heli::target_loop(d.design)); },
+      "target_loop",
+      [](const PyDesign& d) { return state_space_dict(heli::target_loop(d.design)); },
       py::arg("design"), "Target loop G_g(s) = K (sI - A_bar)^-1 B_bar as A, B, C, D.");
   m.def(
       "lqg",

@@ -8,11 +8,11 @@
 
 #include <pybind11/stl.h>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/python/bindings.hpp"
-#include "optbench/python/python_optimizer.hpp"
+#include "../core/errors.hpp"
+#include "../core/optimizer.hpp"
+#include "../optimizers/registry.hpp"
+#include "bindings.hpp"
+#include "python_optimizer.hpp"
 
 namespace optbench::python {
 
@@ -38,7 +38,8 @@ py::object draw_array(const py::object& size, Draw&& draw) {
 
 }  // namespace
 
-std::shared_ptr<Optimizer> resolve_optimizer(const py::object& optimizer, const py::object& params) {
+std::shared_ptr<Optimizer> resolve_optimizer(const py::object& optimizer,
+                                             const py::object& params) {
   if (py::isinstance<py::str>(optimizer))
     return std::shared_ptr<Optimizer>(
         optimizer_registry().make(optimizer.cast<std::string>(), to_json(params, "params")));
@@ -52,30 +53,36 @@ std::uint64_t seed_from(const py::object& seed) {
     throw ConfigError("seed: expected an integer, got " + py::repr(seed).cast<std::string>());
   const py::int_ s = seed;
   if (s < py::int_(0) || s > py::int_(std::numeric_limits<std::uint64_t>::max()))
-    throw ConfigError("seed = " + py::repr(seed).cast<std::string>() + " is out of range [0, 2^64)");
+    throw ConfigError("seed = " + py::repr(seed).cast<std::string>() +
+                      " is out of range [0, 2^64)");
   return s.cast<std::uint64_t>();
 }
 
 void bind_optimizers(py::module_& m) {
-  m.def("optimizers", [] { return registry_list(optimizer_registry()); },
-        "Every built-in optimiser: name, summary, parameter specs.");
+  m.def(
+      "optimizers", [] { return registry_list(optimizer_registry()); },
+      "Every built-in optimiser: name, summary, parameter specs.");
 
   py::class_<Optimizer, std::shared_ptr<Optimizer>>(m, "Optimizer", "An optimiser.")
       .def_property_readonly("name", &Optimizer::name)
-      .def_property_readonly("parameters", [](const Optimizer& o) { return from_json(o.parameters()); })
+      .def_property_readonly("parameters",
+                             [](const Optimizer& o) { return from_json(o.parameters()); })
       .def("__repr__", [](const Optimizer& o) {
         return "<optbench.Optimizer '" + o.name() + "' " + o.parameters().dump() + ">";
       });
   m.def(
       "optimizer",
       [](const std::string& name, const py::object& params) {
-        return std::shared_ptr<Optimizer>(optimizer_registry().make(name, to_json(params, "params")));
+        return std::shared_ptr<Optimizer>(
+            optimizer_registry().make(name, to_json(params, "params")));
       },
       py::arg("name"), py::arg("params") = py::none(),
       "A built-in optimiser by name with its parameters (validated like the command line).");
   m.def(
       "python_optimizer",
-      [](py::object object) { return std::shared_ptr<Optimizer>(std::make_shared<PythonOptimizer>(std::move(object))); },
+      [](py::object object) {
+        return std::shared_ptr<Optimizer>(std::make_shared<PythonOptimizer>(std::move(object)));
+      },
       py::arg("object"), "Wraps an object with run(evaluator, rng) as an optbench.Optimizer.");
 
   py::class_<EvaluatorHandle, std::shared_ptr<EvaluatorHandle>>(
@@ -98,17 +105,23 @@ void bind_optimizers(py::module_& m) {
           py::arg("xs"),
           "Values of the rows of an (n, D) array (or of one (D,) vector), in one batch. Past the "
           "budget the remaining rows get +inf and should_stop() becomes true.")
-      .def("end_iteration", [](EvaluatorHandle& h) { h.get().end_iteration(); },
-           "Call once per generation/cycle.")
+      .def(
+          "end_iteration", [](EvaluatorHandle& h) { h.get().end_iteration(); },
+          "Call once per generation/cycle.")
       .def("should_stop", [](EvaluatorHandle& h) { return h.get().should_stop(); })
       .def_property_readonly("remaining", [](EvaluatorHandle& h) { return h.get().remaining(); })
-      .def_property_readonly("evaluations", [](EvaluatorHandle& h) { return h.get().evaluations(); })
+      .def_property_readonly("evaluations",
+                             [](EvaluatorHandle& h) { return h.get().evaluations(); })
       .def_property_readonly("iterations", [](EvaluatorHandle& h) { return h.get().iterations(); })
       .def_property_readonly("best_value", [](EvaluatorHandle& h) { return h.get().best_value(); })
-      .def_property_readonly("best_x", [](EvaluatorHandle& h) { return to_numpy(h.get().best_x()); })
-      .def_property_readonly("dimension", [](EvaluatorHandle& h) { return h.get().bounds().dimension(); })
-      .def_property_readonly("lower", [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().lower); })
-      .def_property_readonly("upper", [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().upper); })
+      .def_property_readonly("best_x",
+                             [](EvaluatorHandle& h) { return to_numpy(h.get().best_x()); })
+      .def_property_readonly("dimension",
+                             [](EvaluatorHandle& h) { return h.get().bounds().dimension(); })
+      .def_property_readonly("lower",
+                             [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().lower); })
+      .def_property_readonly("upper",
+                             [](EvaluatorHandle& h) { return to_numpy(h.get().bounds().upper); })
       .def_property_readonly(
           "initial_points",
           [](EvaluatorHandle& h) {
@@ -157,8 +170,9 @@ void bind_optimizers(py::module_& m) {
             return h.get().below(n);
           },
           py::arg("n"), "Uniform integer in [0, n).")
-      .def("next_u64", [](RngHandle& h) { return h.get().next_u64(); },
-           "The next 64-bit output (e.g. to seed numpy.random.default_rng).");
+      .def(
+          "next_u64", [](RngHandle& h) { return h.get().next_u64(); },
+          "The next 64-bit output (e.g. to seed numpy.random.default_rng).");
 }
 
 }  // namespace optbench::python

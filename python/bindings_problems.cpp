@@ -6,10 +6,10 @@
 
 #include <pybind11/stl.h>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/problems/registry.hpp"
-#include "optbench/python/bindings.hpp"
-#include "optbench/python/python_problem.hpp"
+#include "../core/problem.hpp"
+#include "../problems/registry.hpp"
+#include "bindings.hpp"
+#include "python_problem.hpp"
 
 namespace optbench::python {
 
@@ -40,11 +40,12 @@ py::array_t<double> values_of_rows(const Problem& p, const py::object& xs) {
 }  // namespace
 
 void bind_problems(py::module_& m) {
-  m.def("problems", [] { return registry_list(problem_registry()); },
-        "Every built-in problem: name, summary, option specs.");
+  m.def(
+      "problems", [] { return registry_list(problem_registry()); },
+      "Every built-in problem: name, summary, option specs.");
 
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem",
-                                               "A problem (minimisation over a box).")
+                                                "A problem (minimisation over a box).")
       .def_property_readonly("name", &Problem::name)
       .def_property_readonly("dimension", &Problem::dimension)
       .def_property_readonly("lower", [](const Problem& p) { return to_numpy(p.bounds().lower); })
@@ -52,8 +53,7 @@ void bind_problems(py::module_& m) {
       .def_property_readonly("failure_value", &Problem::failure_value)
       .def_property_readonly("known_optimum", &Problem::known_optimum)
       .def(
-          "evaluate",
-          [](const Problem& p, const py::object& x) { return value_at(p, x); },
+          "evaluate", [](const Problem& p, const py::object& x) { return value_at(p, x); },
           py::arg("x"), "f(x), as the problem computes it (no penalty, no counting).")
       .def(
           "evaluate_batch",
@@ -84,8 +84,7 @@ void bind_problems(py::module_& m) {
              Vector lo = vector_from(lower, "lower");
              Vector hi = vector_from(upper, "upper");
              return std::make_shared<PythonProblem>(std::move(f), std::move(lo), std::move(hi),
-                                                    std::move(name), batch, failure_value,
-                                                    optimum);
+                                                    std::move(name), batch, failure_value, optimum);
            }),
            py::arg("function"), py::arg("lower"), py::arg("upper"), py::arg("name") = "python",
            py::arg("batch") = false, py::arg("failure_value") = 1e300,

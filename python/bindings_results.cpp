@@ -11,20 +11,21 @@
 
 #include <pybind11/stl.h>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/results_table.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/python/bindings.hpp"
+#include "../core/errors.hpp"
+#include "../core/json_input.hpp"
+#include "../harness/report.hpp"
+#include "../harness/results_table.hpp"
+#include "../harness/run_record.hpp"
+#include "bindings.hpp"
 
 namespace optbench::python {
 
 namespace {
 
-const auto report_outcome_fields = dict_fields(
-    DictField{"markdown", [](const ReportOutcome& o) { return o.markdown.string(); }},
-    DictField{"figures", &ReportOutcome::figures}, DictField{"figure_error", &ReportOutcome::figure_error});
+const auto report_outcome_fields =
+    dict_fields(DictField{"markdown", [](const ReportOutcome& o) { return o.markdown.string(); }},
+                DictField{"figures", &ReportOutcome::figures},
+                DictField{"figure_error", &ReportOutcome::figure_error});
 
 // ------------------------------------------------------------------ results
 
@@ -82,7 +83,8 @@ py::dict read_results(const std::string& dir) {
   };
   const auto columns_dict = [&column_object](const ResultsTable& t) {
     py::dict d;
-    for (std::size_t k = 0; k < t.columns.size(); ++k) d[py::str(t.columns[k])] = column_object(t, k);
+    for (std::size_t k = 0; k < t.columns.size(); ++k)
+      d[py::str(t.columns[k])] = column_object(t, k);
     return d;
   };
   // The tables of harness/results_table.hpp, the CSV export's columns.
@@ -115,8 +117,8 @@ py::dict read_results(const std::string& dir) {
 void bind_results(py::module_& m) {
   m.def("_read_results", &read_results, py::arg("dir"));
   m.def(
-      "_report_stats",
-      [](const std::string& dir) { return from_json(compute_report_stats(dir)); }, py::arg("dir"));
+      "_report_stats", [](const std::string& dir) { return from_json(compute_report_stats(dir)); },
+      py::arg("dir"));
   m.def(
       "_write_report",
       [](const std::string& dir, bool plots, const std::string& interpreter,

@@ -10,16 +10,16 @@
 #include <pybind11/stl.h>
 #include <tbb/global_control.h>
 
-#include "optbench/core/callbacks.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/problems/registry.hpp"
-#include "optbench/python/bindings.hpp"
-#include "optbench/python/python_optimizer.hpp"
-#include "optbench/python/python_problem.hpp"
+#include "../core/callbacks.hpp"
+#include "../core/errors.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/optimizer.hpp"
+#include "../harness/convergence.hpp"
+#include "../harness/run_record.hpp"
+#include "../problems/registry.hpp"
+#include "bindings.hpp"
+#include "python_optimizer.hpp"
+#include "python_problem.hpp"
 
 namespace optbench::python {
 
@@ -29,9 +29,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr auto failure_count_fields = dict_fields(
-    DictField{"exceptions", &FailureCounts::exceptions}, DictField{"not_a_number", &FailureCounts::not_a_number},
-    DictField{"infinite", &FailureCounts::infinite}, DictField{"time_limit", &FailureCounts::time_limit});
+constexpr auto failure_count_fields =
+    dict_fields(DictField{"exceptions", &FailureCounts::exceptions},
+                DictField{"not_a_number", &FailureCounts::not_a_number},
+                DictField{"infinite", &FailureCounts::infinite},
+                DictField{"time_limit", &FailureCounts::time_limit});
 
 // --------------------------------------------------------------------- runs
 
@@ -53,13 +55,13 @@ std::shared_ptr<Problem> resolve_problem(const py::object& problem, const py::ob
         problem_registry().make(name, to_json(options, "problem_options")));
   }
   if (py::isinstance<Problem>(problem)) {
-    if (!options.is_none())
-      throw ConfigError("problem_options: only with a problem given by name");
+    if (!options.is_none()) throw ConfigError("problem_options: only with a problem given by name");
     return problem.cast<std::shared_ptr<Problem>>();
   }
-  throw ConfigError("problem: expected a name or an optbench.Problem (wrap a Python function "
-                    "in optbench.PythonProblem(f, lower, upper)), got " +
-                    py::repr(problem).cast<std::string>());
+  throw ConfigError(
+      "problem: expected a name or an optbench.Problem (wrap a Python function "
+      "in optbench.PythonProblem(f, lower, upper)), got " +
+      py::repr(problem).cast<std::string>());
 }
 
 // One run: core's optimize(), the command line's own call, with the run's
@@ -74,8 +76,8 @@ RunResult run_once(const Optimizer& optimizer, const Problem& problem,
 
 PyResult optimize(const py::object& optimizer_arg, const py::object& problem_arg,
                   std::int64_t budget, const py::object& seed_arg, std::optional<double> target,
-                  std::optional<std::int64_t> iterations, const py::object& callback,
-                  int threads, const py::object& params, const py::object& problem_options,
+                  std::optional<std::int64_t> iterations, const py::object& callback, int threads,
+                  const py::object& params, const py::object& problem_options,
                   const py::object& x0) {
   const auto problem = resolve_problem(problem_arg, problem_options);
   const auto optimizer = resolve_optimizer(optimizer_arg, params);
@@ -142,35 +144,45 @@ void bind_runs(py::module_& m) {
   py::class_<PyResult, std::shared_ptr<PyResult>>(m, "Result", "The outcome of optbench.optimize.")
       .def_readonly("problem", &PyResult::problem)
       .def_readonly("optimizer", &PyResult::optimizer)
-      .def_property_readonly("parameters", [](const PyResult& r) { return from_json(r.parameters); })
+      .def_property_readonly("parameters",
+                             [](const PyResult& r) { return from_json(r.parameters); })
       .def_readonly("seed", &PyResult::seed)
       .def_property_readonly("best_x", [](const PyResult& r) { return to_numpy(r.result.best_x); })
       .def_property_readonly("best_value", [](const PyResult& r) { return r.result.best_value; })
-      .def_property_readonly("f_opt", [](const PyResult& r) { return r.f_opt; },
-                             "The problem's known optimum; None where it is unknown.")
-      .def_property_readonly("precision",
-                             [](const PyResult& r) { return precision_of(r.result.best_value, r.f_opt); },
-                             "best_value - f_opt; None where the optimum is unknown.")
+      .def_property_readonly(
+          "f_opt", [](const PyResult& r) { return r.f_opt; },
+          "The problem's known optimum; None where it is unknown.")
+      .def_property_readonly(
+          "precision", [](const PyResult& r) { return precision_of(r.result.best_value, r.f_opt); },
+          "best_value - f_opt; None where the optimum is unknown.")
       .def_property_readonly("evaluations", [](const PyResult& r) { return r.result.evaluations; })
       .def_property_readonly("iterations", [](const PyResult& r) { return r.result.iterations; })
-      .def_property_readonly("stop_reason",
-                             [](const PyResult& r) { return std::string(to_string(r.result.stop_reason)); })
-      .def_property_readonly("failures", [](const PyResult& r) { return r.result.failed_evaluations; })
-      .def_property_readonly("first_failure", [](const PyResult& r) { return r.result.first_failure; })
-      .def_property_readonly("failure_counts",
-                             [](const PyResult& r) { return to_dict(r.failure_counts, failure_count_fields); })
+      .def_property_readonly(
+          "stop_reason",
+          [](const PyResult& r) { return std::string(to_string(r.result.stop_reason)); })
+      .def_property_readonly("failures",
+                             [](const PyResult& r) { return r.result.failed_evaluations; })
+      .def_property_readonly("first_failure",
+                             [](const PyResult& r) { return r.result.first_failure; })
+      .def_property_readonly(
+          "failure_counts",
+          [](const PyResult& r) { return to_dict(r.failure_counts, failure_count_fields); })
       .def_readonly("wall_seconds", &PyResult::wall_seconds)
-      .def_property_readonly("trace_evaluations", [](const PyResult& r) { return to_numpy(r.trace.evaluations); })
+      .def_property_readonly("trace_evaluations",
+                             [](const PyResult& r) { return to_numpy(r.trace.evaluations); })
       .def_property_readonly("trace_best", [](const PyResult& r) { return to_numpy(r.trace.best); })
       .def_property_readonly("iteration_numbers",
                              [](const PyResult& r) { return to_numpy(r.trace.iterations); })
-      .def_property_readonly("iteration_evaluations",
-                             [](const PyResult& r) { return to_numpy(r.trace.iteration_evaluations); })
-      .def_property_readonly("iteration_best", [](const PyResult& r) { return to_numpy(r.trace.iteration_best); });
+      .def_property_readonly(
+          "iteration_evaluations",
+          [](const PyResult& r) { return to_numpy(r.trace.iteration_evaluations); })
+      .def_property_readonly("iteration_best",
+                             [](const PyResult& r) { return to_numpy(r.trace.iteration_best); });
 
-  m.def("_optimize", &optbench::python::optimize, py::arg("optimizer"), py::arg("problem"), py::arg("budget"),
-        py::arg("seed"), py::arg("target"), py::arg("iterations"), py::arg("callback"),
-        py::arg("threads"), py::arg("params"), py::arg("problem_options"), py::arg("x0"));
+  m.def("_optimize", &optbench::python::optimize, py::arg("optimizer"), py::arg("problem"),
+        py::arg("budget"), py::arg("seed"), py::arg("target"), py::arg("iterations"),
+        py::arg("callback"), py::arg("threads"), py::arg("params"), py::arg("problem_options"),
+        py::arg("x0"));
 }
 
 }  // namespace optbench::python

@@ -14,17 +14,17 @@
 #include <pybind11/stl.h>
 #include <tbb/global_control.h>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
-#include "optbench/python/bindings.hpp"
-#include "optbench/python/python_problem.hpp"
+#include "../core/errors.hpp"
+#include "../core/optimizer.hpp"
+#include "../core/parameters.hpp"
+#include "../harness/job_list.hpp"
+#include "../harness/run_record.hpp"
+#include "../harness/runner.hpp"
+#include "../harness/suite.hpp"
+#include "../optimizers/registry.hpp"
+#include "../problems/registry.hpp"
+#include "bindings.hpp"
+#include "python_problem.hpp"
 
 namespace optbench::python {
 
@@ -81,16 +81,21 @@ std::vector<ParameterSpec> specs_of(const json& parameters) {
   if (!parameters.is_object()) return specs;
   for (const auto& [key, value] : parameters.items()) {
     if (value.is_number_integer())
-      specs.push_back(ParameterSpec::integer(key, value.get<long>(), std::numeric_limits<long>::min() / 2,
-                                             std::numeric_limits<long>::max() / 2, "Python optimiser parameter"));
+      specs.push_back(ParameterSpec::integer(
+          key, value.get<long>(), std::numeric_limits<long>::min() / 2,
+          std::numeric_limits<long>::max() / 2, "Python optimiser parameter"));
     else if (value.is_number())
-      specs.push_back(ParameterSpec::real(key, value.get<double>(), -std::numeric_limits<double>::max(),
-                                          std::numeric_limits<double>::max(), "Python optimiser parameter"));
+      specs.push_back(
+          ParameterSpec::real(key, value.get<double>(), -std::numeric_limits<double>::max(),
+                              std::numeric_limits<double>::max(), "Python optimiser parameter"));
     else if (value.is_string())
-      specs.push_back(ParameterSpec::text(key, value.get<std::string>(), "Python optimiser parameter"));
+      specs.push_back(
+          ParameterSpec::text(key, value.get<std::string>(), "Python optimiser parameter"));
     else
-      throw ConfigError("optimizer '" + key + "': parameters of a Python optimiser in a suite must "
-                        "be numbers or strings, got " + value.dump());
+      throw ConfigError("optimizer '" + key +
+                        "': parameters of a Python optimiser in a suite must "
+                        "be numbers or strings, got " +
+                        value.dump());
   }
   return specs;
 }
@@ -164,8 +169,7 @@ PythonSuite prepare_suite(const py::object& source, const py::dict& python_probl
       ps.problems.push_back(std::move(problem));
       ps.any_python = true;
     } else {
-      ps.problems.push_back(std::shared_ptr<Problem>(
-          problem_registry().make(p.name, p.options)));
+      ps.problems.push_back(std::shared_ptr<Problem>(problem_registry().make(p.name, p.options)));
     }
   }
   for (auto& o : ps.suite.optimizers) {
@@ -180,8 +184,8 @@ PythonSuite prepare_suite(const py::object& source, const py::dict& python_probl
       ps.optimizers.push_back(std::move(optimizer));
       ps.any_python = true;
     } else {
-      ps.optimizers.push_back(std::shared_ptr<Optimizer>(
-          optimizer_registry().make(o.name, o.parameters)));
+      ps.optimizers.push_back(
+          std::shared_ptr<Optimizer>(optimizer_registry().make(o.name, o.parameters)));
     }
   }
   return ps;
@@ -232,11 +236,11 @@ RunnerSummary run_python_suite(PythonSuite& ps, const std::filesystem::path& out
   return run_suite_serially(instances, out, options, hooks);
 }
 
-
 constexpr auto runner_summary_fields = dict_fields(
     DictField{"selected", &RunnerSummary::selected}, DictField{"skipped", &RunnerSummary::skipped},
     DictField{"completed", &RunnerSummary::completed}, DictField{"failed", &RunnerSummary::failed},
-    DictField{"abandoned", &RunnerSummary::abandoned}, DictField{"failures", &RunnerSummary::failures},
+    DictField{"abandoned", &RunnerSummary::abandoned},
+    DictField{"failures", &RunnerSummary::failures},
     DictField{"interrupted", &RunnerSummary::interrupted});
 
 // {out, then the summary's fields}.
@@ -247,8 +251,8 @@ py::dict summary_dict(const RunnerSummary& s, const std::filesystem::path& out) 
 }
 
 py::dict run_suite(const py::object& source, const std::string& out, int threads, bool resume,
-                   const std::vector<std::string>& only, bool quiet, const py::dict& python_problems,
-                   const py::dict& python_optimizers) {
+                   const std::vector<std::string>& only, bool quiet,
+                   const py::dict& python_problems, const py::dict& python_optimizers) {
   PythonSuite ps = prepare_suite(source, python_problems, python_optimizers);
   const std::filesystem::path out_dir(out);
   RunnerOptions options;
@@ -285,9 +289,9 @@ py::dict run_suite(const py::object& source, const std::string& out, int threads
 }  // namespace
 
 void bind_suites(py::module_& m) {
-  m.def("_run_suite", &optbench::python::run_suite, py::arg("source"), py::arg("out"), py::arg("threads"),
-        py::arg("resume"), py::arg("only"), py::arg("quiet"), py::arg("python_problems"),
-        py::arg("python_optimizers"));
+  m.def("_run_suite", &optbench::python::run_suite, py::arg("source"), py::arg("out"),
+        py::arg("threads"), py::arg("resume"), py::arg("only"), py::arg("quiet"),
+        py::arg("python_problems"), py::arg("python_optimizers"));
   m.def("derive_run_seed", &derive_run_seed, py::arg("master_seed"), py::arg("problem_label"),
         py::arg("optimizer_label"), py::arg("run"),
         "The seed of one run of a suite (harness/suite.hpp).");

@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/python/python_problem.hpp"
+#include "../core/errors.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/optimizer.hpp"
+#include "../core/rng.hpp"
+#include "python_problem.hpp"
 
 namespace optbench::python {
 
@@ -23,8 +23,7 @@ struct EvaluatorHandle {
   Evaluator* evaluator = nullptr;
   const PythonProblem* python_problem = nullptr;
   Evaluator& get() const {
-    if (!evaluator)
-      throw std::runtime_error("this Evaluator belonged to a run that has finished");
+    if (!evaluator) throw std::runtime_error("this Evaluator belonged to a run that has finished");
     return *evaluator;
   }
 };
@@ -50,8 +49,10 @@ class PythonOptimizer final : public Optimizer {
  public:
   explicit PythonOptimizer(py::object object) : object_(std::move(object)) {
     if (!py::hasattr(object_, "run"))
-      throw ConfigError("optimizer: expected a name, an optbench.Optimizer or an object with "
-                        "run(evaluator, rng), got " + py::repr(object_).cast<std::string>());
+      throw ConfigError(
+          "optimizer: expected a name, an optbench.Optimizer or an object with "
+          "run(evaluator, rng), got " +
+          py::repr(object_).cast<std::string>());
     name_ = py::hasattr(object_, "name")
                 ? py::str(object_.attr("name")).cast<std::string>()
                 : py::str(py::type::handle_of(object_).attr("__name__")).cast<std::string>();

@@ -15,11 +15,11 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "optbench/core/callbacks.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/python/bindings.hpp"
+#include "../core/callbacks.hpp"
+#include "../core/errors.hpp"
+#include "../core/evaluator.hpp"
+#include "../core/problem.hpp"
+#include "bindings.hpp"
 
 namespace optbench::python {
 
@@ -179,13 +179,14 @@ class PythonProblem final : public Problem {
     }
     if (a.ndim() > 1 || a.size() != static_cast<py::ssize_t>(n)) {
       std::string shape = "(";
-      for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+      for (py::ssize_t i = 0; i < a.ndim(); ++i)
+        shape += (i ? ", " : "") + std::to_string(a.shape(i));
       shape += a.ndim() == 1 ? ",)" : ")";
-      PyErr_SetString(PyExc_ValueError,
-                      ("problem '" + name_ + "': the batch callable returned shape " + shape +
-                       " for " + std::to_string(n) + " candidates; expected (" +
-                       std::to_string(n) + ",)")
-                          .c_str());
+      PyErr_SetString(
+          PyExc_ValueError,
+          ("problem '" + name_ + "': the batch callable returned shape " + shape + " for " +
+           std::to_string(n) + " candidates; expected (" + std::to_string(n) + ",)")
+              .c_str());
       pending_.set();
       return {};
     }
@@ -264,7 +265,8 @@ inline thread_local const PythonProblem* current_python_problem = nullptr;
 
 // Python problems are evaluated on the run's thread (they take the GIL);
 // C++ problems as in the command line.
-inline EvaluatorOptions evaluation_options(const Problem& problem, double max_evaluation_seconds = 0.0) {
+inline EvaluatorOptions evaluation_options(const Problem& problem,
+                                           double max_evaluation_seconds = 0.0) {
   EvaluatorOptions o;
   o.max_evaluation_seconds = max_evaluation_seconds;
   if (dynamic_cast<const PythonProblem*>(&problem)) o.parallel = false;

@@ -11,6 +11,9 @@ sanitize=${OPTBENCH_SANITIZE_TESTS:-1}
 OPTBENCH_SETUP_SANITIZER=$([[ $sanitize != 0 ]] && echo 1 || echo 0) scripts/setup.sh
 source scripts/generator.sh
 jobs=$(nproc)
+# The tree follows .clang-format, and the .clang-tidy checks on a fixed set
+# of files (scripts/check_style.sh, about 35 s).
+scripts/check_style.sh
 # Benchmarks are built and run by scripts/bench_*.sh, not by the test command.
 # Warnings are printed but not fatal: GCC 12 emits false positives from inside
 # Eigen/libstdc++ headers (-Wmaybe-uninitialized, -Warray-bounds) at -O2.

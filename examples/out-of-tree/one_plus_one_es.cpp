@@ -8,9 +8,10 @@ namespace {
 
 std::vector<optbench::ParameterSpec> specs() {
   using optbench::ParameterSpec;
-  return {ParameterSpec::real("sigma", 0.2, 1e-12, 10.0,
-                              "initial step size as a fraction of the box width"),
-          ParameterSpec::integer("lambda", 1, 1, 10000, "offspring per step, evaluated as a batch")};
+  return {
+      ParameterSpec::real("sigma", 0.2, 1e-12, 10.0,
+                          "initial step size as a fraction of the box width"),
+      ParameterSpec::integer("lambda", 1, 1, 10000, "offspring per step, evaluated as a batch")};
 }
 
 void run(const optbench::Parameters& params, optbench::Evaluator& evaluator, optbench::Rng& rng) {
@@ -53,8 +54,11 @@ void run(const optbench::Parameters& params, optbench::Evaluator& evaluator, opt
 
 optbench::RegistryEntry<optbench::Optimizer> one_plus_one_es_entry() {
   return optbench::optimizer_entry(
-      {"one-plus-one-es", "(1+1)-ES with the 1/5th success rule (Rechenberg 1973; Kern et al. 2004)",
-       specs(), {}, run});
+      {"one-plus-one-es",
+       "(1+1)-ES with the 1/5th success rule (Rechenberg 1973; Kern et al. 2004)",
+       specs(),
+       {},
+       run});
 }
 
 }  // namespace example

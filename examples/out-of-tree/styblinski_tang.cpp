@@ -7,7 +7,8 @@ namespace example {
 std::string StyblinskiTang::name() const { return "styblinski-tang-" + std::to_string(dimension_); }
 
 optbench::Bounds StyblinskiTang::bounds() const {
-  return {optbench::Vector::Constant(dimension_, -5.0), optbench::Vector::Constant(dimension_, 5.0)};
+  return {optbench::Vector::Constant(dimension_, -5.0),
+          optbench::Vector::Constant(dimension_, 5.0)};
 }
 
 double StyblinskiTang::evaluate(const optbench::VectorRef& x) const {

@@ -3,10 +3,10 @@
 // built-in ones (here one run of each optimiser on the example problem).
 #include <iostream>
 
+#include <nlohmann/json.hpp>
 #include <optbench/core/optimizer.hpp>
 #include <optbench/optimizers/registry.hpp>
 #include <optbench/problems/registry.hpp>
-#include <nlohmann/json.hpp>
 
 #include "one_plus_one_es.hpp"
 #include "styblinski_tang.hpp"

@@ -1,12 +1,12 @@
-#include "optbench/optimizers/abc/abc.hpp"
+#include "abc.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 namespace {
@@ -116,20 +116,22 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> abc_optimizer_entry() {
   return optimizer_entry(
-    {"abc",
-      "Artificial Bee Colony (Karaboga 2005; Karaboga & Basturk 2007)",
-      {
-        ParameterSpec::choice("preset", {"karaboga", "ma2017"},
-                              "karaboga: colony 40, limit SN*D; ma2017: colony 20, limit 5 (Ma, "
-                              "Wu & Ding 2017)")
-            .alias("paper", "ma2017"),
-        ParameterSpec::integer("colony", 40, 4, 100000,
-                               "employed + onlooker bees (even); food sources SN = colony/2"),
-        ParameterSpec::integer("limit", 0, 0, 100000000,
-                               "failed trials before a source is abandoned; 0 means SN*D"),
-      },
-      abc::configure, abc::run,
-      {{"karaboga", R"({"colony": 40, "limit": 0})"}, {"ma2017", R"({"colony": 20, "limit": 5})"}}});
+      {"abc",
+       "Artificial Bee Colony (Karaboga 2005; Karaboga & Basturk 2007)",
+       {
+           ParameterSpec::choice("preset", {"karaboga", "ma2017"},
+                                 "karaboga: colony 40, limit SN*D; ma2017: colony 20, limit 5 (Ma, "
+                                 "Wu & Ding 2017)")
+               .alias("paper", "ma2017"),
+           ParameterSpec::integer("colony", 40, 4, 100000,
+                                  "employed + onlooker bees (even); food sources SN = colony/2"),
+           ParameterSpec::integer("limit", 0, 0, 100000000,
+                                  "failed trials before a source is abandoned; 0 means SN*D"),
+       },
+       abc::configure,
+       abc::run,
+       {{"karaboga", R"({"colony": 40, "limit": 0})"},
+        {"ma2017", R"({"colony": 20, "limit": 5})"}}});
 }
 
 }  // namespace optbench

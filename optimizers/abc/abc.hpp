@@ -24,7 +24,7 @@
 //
 // Defaults (preset "karaboga"): colony 40, limit = SN * D. Preset "ma2017"
 // (Ma, Wu & Ding 2017): colony 20, limit 5. Explicit values override presets.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

@@ -1,4 +1,4 @@
-#include "optbench/optimizers/cmaes/cmaes.hpp"
+#include "cmaes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 namespace {
@@ -44,7 +44,7 @@ enum class RunEnd { budget, criterion };
 
 struct RunSettings {
   Eigen::Index lambda = 0;
-  double sigma = 0.3;          // in unit-box coordinates
+  double sigma = 0.3;  // in unit-box coordinates
   std::int64_t max_evaluations = std::numeric_limits<std::int64_t>::max();
 };
 
@@ -71,12 +71,13 @@ class CmaRun {
     ds_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff_ - 1.0) / (n + 1.0)) - 1.0) + cs_;
     cc_ = (4.0 + mueff_ / n) / (n + 4.0 + 2.0 * mueff_ / n);
     c1_ = 2.0 / ((n + 1.3) * (n + 1.3) + mueff_);
-    cmu_ = std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + mueff_));
+    cmu_ =
+        std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + mueff_));
     chin_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
     eigen_gap_ = std::max<long>(1, static_cast<long>(std::floor(1.0 / (10.0 * n * (c1_ + cmu_)))));
     hist_len_ = 10 + static_cast<long>(std::ceil(30.0 * n / static_cast<double>(lambda_)));
-    max_generations_ = static_cast<long>(
-        100.0 + 50.0 * (n + 3.0) * (n + 3.0) / std::sqrt(static_cast<double>(lambda_)));
+    max_generations_ = static_cast<long>(100.0 + 50.0 * (n + 3.0) * (n + 3.0) /
+                                                     std::sqrt(static_cast<double>(lambda_)));
     stagnation_min_ = 120 + static_cast<long>(30.0 * n / static_cast<double>(lambda_));
 
     mean_.resize(n_);
@@ -98,7 +99,7 @@ class CmaRun {
     if (start_mean)  // in the unit box the search runs in
       for (Eigen::Index j = 0; j < n_; ++j) {
         const double width = bounds_.upper(j) - bounds_.lower(j);
-        mean_(j) = width > 0.0 ? ((*start_mean)(j) - bounds_.lower(j)) / width : 0.0;
+        mean_(j) = width > 0.0 ? ((*start_mean)(j)-bounds_.lower(j)) / width : 0.0;
       }
     const std::int64_t start = evaluator.evaluations();
     Eigen::VectorXd values;
@@ -111,9 +112,8 @@ class CmaRun {
       if (evaluator.should_stop()) return RunEnd::budget;
 
       std::iota(order.begin(), order.end(), Eigen::Index{0});
-      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-        return less(values(a), values(b));
-      });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](Eigen::Index a, Eigen::Index b) { return less(values(a), values(b)); });
       for (Eigen::Index i = 0; i < mu_; ++i)
         selected.col(i) = y_.col(order[static_cast<std::size_t>(i)]);
       yw.noalias() = selected * weights_;
@@ -126,7 +126,8 @@ class CmaRun {
       const double ps_norm = ps_.norm();
       const double correction =
           std::sqrt(1.0 - std::pow(1.0 - cs_, 2.0 * static_cast<double>(generation_ + 1)));
-      const bool hsig = ps_norm / correction < (1.4 + 2.0 / (static_cast<double>(n_) + 1.0)) * chin_;
+      const bool hsig =
+          ps_norm / correction < (1.4 + 2.0 / (static_cast<double>(n_) + 1.0)) * chin_;
       pc_ = (1.0 - cc_) * pc_ + (hsig ? std::sqrt(cc_ * (2.0 - cc_) * mueff_) : 0.0) * yw;
       const double delta_h = hsig ? 0.0 : cc_ * (2.0 - cc_);
       c_ *= 1.0 - c1_ - cmu_ + c1_ * delta_h;
@@ -230,8 +231,7 @@ class CmaRun {
     // TolUpSigma
     if (sigma_ / sigma_start_ > kTolUpSigma * d_.maxCoeff()) return true;
     // Stagnation
-    const long window =
-        std::max(stagnation_min_, static_cast<long>(0.2 * static_cast<double>(g)));
+    const long window = std::max(stagnation_min_, static_cast<long>(0.2 * static_cast<double>(g)));
     if (g >= window && g >= stagnation_min_) {
       const auto part = static_cast<std::ptrdiff_t>(0.3 * static_cast<double>(window));
       const auto newest_best = std::vector<double>(best_history_.end() - part, best_history_.end());
@@ -264,8 +264,7 @@ class CmaRun {
 };
 
 void configure(Parameters& params) {
-  require_population(params, "cmaes", 4,
-                     "CMA-ES needs lambda >= 4 (or 0 for 4 + floor(3 ln D))");
+  require_population(params, "cmaes", 4, "CMA-ES needs lambda >= 4 (or 0 for 4 + floor(3 ln D))");
 }
 
 void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
@@ -273,8 +272,9 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const Eigen::Index n = bounds.dimension();
   const long population = params.integer("population");
   const Eigen::Index lambda_default =
-      population > 0 ? population
-                     : 4 + static_cast<Eigen::Index>(std::floor(3.0 * std::log(static_cast<double>(n))));
+      population > 0
+          ? population
+          : 4 + static_cast<Eigen::Index>(std::floor(3.0 * std::log(static_cast<double>(n))));
   const double sigma0 = params.real("sigma0");
   const std::string& scheme = params.choice("restarts");
   const bool resample = params.choice("boundary") == "resample";
@@ -288,21 +288,21 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     settings.sigma = sigma0;
     bool small = true;
     if (runs > 0 && scheme == "ipop") {
-      settings.lambda = std::min(lambda_cap, lambda_default << std::min(runs, kMaxPopulationDoublings));
+      settings.lambda =
+          std::min(lambda_cap, lambda_default << std::min(runs, kMaxPopulationDoublings));
     } else if (runs > 0 && scheme == "bipop") {
       small = small_evaluations < std::max<std::int64_t>(1, large_evaluations);
-      const double multiplier =
-          std::ldexp(1.0, static_cast<int>(std::min(large_runs + (small ? 0 : 1),
-                                                    kMaxPopulationDoublings)));
+      const double multiplier = std::ldexp(
+          1.0, static_cast<int>(std::min(large_runs + (small ? 0 : 1), kMaxPopulationDoublings)));
       if (small) {
         const double u1 = rng.uniform();
         const double u2 = rng.uniform();
         settings.lambda = std::max<Eigen::Index>(
-            lambda_default, static_cast<Eigen::Index>(std::floor(
-                                static_cast<double>(lambda_default) * std::pow(multiplier, u1 * u1))));
+            lambda_default,
+            static_cast<Eigen::Index>(
+                std::floor(static_cast<double>(lambda_default) * std::pow(multiplier, u1 * u1))));
         settings.sigma = sigma0 * std::pow(0.01, u2);
-        settings.max_evaluations = std::max<std::int64_t>(
-            settings.lambda, large_evaluations / 2);
+        settings.max_evaluations = std::max<std::int64_t>(settings.lambda, large_evaluations / 2);
       } else {
         settings.lambda = static_cast<Eigen::Index>(multiplier) * lambda_default;
         ++large_runs;
@@ -325,22 +325,24 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> cmaes_optimizer_entry() {
   return optimizer_entry(
-    {"cmaes",
-      "CMA-ES (Hansen 2016 tutorial) with BIPOP/IPOP restarts (Hansen 2009; "
-      "Auger & Hansen 2005)",
-      {
-        ParameterSpec::choice("restarts", {"bipop", "ipop", "none"},
-                              "restart scheme: BIPOP (Hansen 2009), IPOP (Auger & Hansen 2005) or "
-                              "independent restarts without population increase"),
-        ParameterSpec::integer("population", 0, 0, 1000000,
-                               "lambda of the first run (>= 4); 0 means 4 + floor(3 ln D)"),
-        ParameterSpec::real("sigma0", 0.3, 1e-12, 10.0,
-                            "initial step size as a fraction of each box width"),
-        ParameterSpec::choice("boundary", {"reflect", "resample"},
-                              "box handling: mirror into the box, or resample up to 10 times "
-                              "then mirror"),
-      },
-      configure, run});
+      {"cmaes",
+       "CMA-ES (Hansen 2016 tutorial) with BIPOP/IPOP restarts (Hansen 2009; "
+       "Auger & Hansen 2005)",
+       {
+           ParameterSpec::choice(
+               "restarts", {"bipop", "ipop", "none"},
+               "restart scheme: BIPOP (Hansen 2009), IPOP (Auger & Hansen 2005) or "
+               "independent restarts without population increase"),
+           ParameterSpec::integer("population", 0, 0, 1000000,
+                                  "lambda of the first run (>= 4); 0 means 4 + floor(3 ln D)"),
+           ParameterSpec::real("sigma0", 0.3, 1e-12, 10.0,
+                               "initial step size as a fraction of each box width"),
+           ParameterSpec::choice("boundary", {"reflect", "resample"},
+                                 "box handling: mirror into the box, or resample up to 10 times "
+                                 "then mirror"),
+       },
+       configure,
+       run});
 }
 
 }  // namespace optbench

@@ -82,7 +82,7 @@
 // Everything random comes from the run's Rng in a fixed order (the normal
 // draws of a generation, column by column); the batch of lambda candidates
 // is evaluated in one call, so results do not depend on the thread count.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

@@ -1,13 +1,13 @@
-#include "optbench/optimizers/de/de.hpp"
+#include "de.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
-#include "optbench/optimizers/de/pbest.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
+#include "pbest.hpp"
 
 namespace optbench {
 namespace {
@@ -95,26 +95,31 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> de_optimizer_entry() {
   return optimizer_entry(
-    {"de",
-      "Differential Evolution rand/1/exp, rand/1/bin, best/1/bin, "
-      "current-to-pbest/1/bin (Storn & Price 1997)",
-      {
-        ParameterSpec::choice("preset", {"default", "ma2017"},
-                              "default: rand1exp, F 0.8, CR 0.9, NP 20; ma2017: rand1bin, F 0.5, "
-                              "CR 0.9, NP 10 D (Storn & Price 1997's classic setting, the DE of "
-                              "the ma2017 study); given fields win")
-            .alias("paper", "ma2017"),
-        ParameterSpec::choice("strategy", {"rand1exp", "rand1bin", "best1bin", "currenttopbest1bin"},
-                              "mutation base vector and crossover"),
-        ParameterSpec::integer("population", 20, 0, 100000,
-                               "NP, vectors per generation (>= 5); 0 means 10 * D"),
-        ParameterSpec::real("F", 0.8, 0.0, 2.0, "differential weight"),
-        ParameterSpec::real("CR", 0.9, 0.0, 1.0, "crossover rate (binomial) or continuation probability (exponential)"),
-        ParameterSpec::real("p", 0.05, 0.0, 1.0,
-                            "currenttopbest1bin: pbest among the best max(1, round(p * NP))"),
-      },
-      de::configure, de::run,
-      {{"ma2017", R"({"strategy": "rand1bin", "F": 0.5, "CR": 0.9, "population": 0})"}}});
+      {"de",
+       "Differential Evolution rand/1/exp, rand/1/bin, best/1/bin, "
+       "current-to-pbest/1/bin (Storn & Price 1997)",
+       {
+           ParameterSpec::choice(
+               "preset", {"default", "ma2017"},
+               "default: rand1exp, F 0.8, CR 0.9, NP 20; ma2017: rand1bin, F 0.5, "
+               "CR 0.9, NP 10 D (Storn & Price 1997's classic setting, the DE of "
+               "the ma2017 study); given fields win")
+               .alias("paper", "ma2017"),
+           ParameterSpec::choice("strategy",
+                                 {"rand1exp", "rand1bin", "best1bin", "currenttopbest1bin"},
+                                 "mutation base vector and crossover"),
+           ParameterSpec::integer("population", 20, 0, 100000,
+                                  "NP, vectors per generation (>= 5); 0 means 10 * D"),
+           ParameterSpec::real("F", 0.8, 0.0, 2.0, "differential weight"),
+           ParameterSpec::real(
+               "CR", 0.9, 0.0, 1.0,
+               "crossover rate (binomial) or continuation probability (exponential)"),
+           ParameterSpec::real("p", 0.05, 0.0, 1.0,
+                               "currenttopbest1bin: pbest among the best max(1, round(p * NP))"),
+       },
+       de::configure,
+       de::run,
+       {{"ma2017", R"({"strategy": "rand1bin", "F": 0.5, "CR": 0.9, "population": 0})"}}});
 }
 
 }  // namespace optbench

@@ -37,7 +37,7 @@
 // 2e-60 (pagmo2 2.18 `de` with the same settings: 1e-56). NP = 10 D = 300
 // leaves 666 generations at that budget (Sphere-30 median 3.3), hence a fixed
 // NP = 20; 0 still means 10 D.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

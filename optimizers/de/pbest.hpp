@@ -9,9 +9,9 @@
 #include <numeric>
 #include <vector>
 
-#include "optbench/core/rng.hpp"
-#include "optbench/core/types.hpp"
-#include "optbench/optimizers/common.hpp"
+#include "../../core/rng.hpp"
+#include "../../core/types.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 
@@ -207,14 +207,16 @@ void first_k(const Eigen::VectorXd& values, Eigen::Index k, LaterFirst&& later_f
 // entries of ranked(values).
 inline void rank_top(const Eigen::VectorXd& values, Eigen::Index top,
                      std::vector<Eigen::Index>& order) {
-  first_k(values, top, [](double vi, double vj) { return vi < vj; }, order);
+  first_k(
+      values, top, [](double vi, double vj) { return vi < vj; }, order);
 }
 
 // `order` becomes the `count` worst members, worst first: the last `count`
 // entries of ranked(values), reversed.
 inline void rank_worst(const Eigen::VectorXd& values, Eigen::Index count,
                        std::vector<Eigen::Index>& order) {
-  first_k(values, count, [](double vi, double vj) { return vi >= vj; }, order);
+  first_k(
+      values, count, [](double vi, double vj) { return vi >= vj; }, order);
 }
 
 }  // namespace optbench

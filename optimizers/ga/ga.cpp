@@ -1,4 +1,4 @@
-#include "optbench/optimizers/ga/ga.hpp"
+#include "ga.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 namespace {
@@ -37,8 +37,8 @@ void configure(Parameters& params) {
 // Deb's later NSGA-II code needs four, for little gain on box problems).
 void sbx_gene(double& a, double& b, double lo, double hi, double exponent, Rng& rng) {
   const double u = rng.uniform();
-  const double beta = u <= 0.5 ? std::pow(2.0 * u, exponent)
-                               : std::pow(1.0 / (2.0 * (1.0 - u)), exponent);
+  const double beta =
+      u <= 0.5 ? std::pow(2.0 * u, exponent) : std::pow(1.0 / (2.0 * (1.0 - u)), exponent);
   const double mean = 0.5 * (a + b), half = 0.5 * beta * (a - b);
   a = std::clamp(mean + half, lo, hi);
   b = std::clamp(mean - half, lo, hi);
@@ -49,8 +49,8 @@ void sbx_gene(double& a, double& b, double lo, double hi, double exponent, Rng& 
 // width, then clamped into the box.
 double polynomial_mutation(double y, double lo, double hi, double exponent, Rng& rng) {
   const double u = rng.uniform();
-  const double delta = u < 0.5 ? std::pow(2.0 * u, exponent) - 1.0
-                               : 1.0 - std::pow(2.0 * (1.0 - u), exponent);
+  const double delta =
+      u < 0.5 ? std::pow(2.0 * u, exponent) - 1.0 : 1.0 - std::pow(2.0 * (1.0 - u), exponent);
   return std::clamp(y + delta * (hi - lo), lo, hi);
 }
 
@@ -98,16 +98,16 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
       b = pop.col(p2);
       if (rng.uniform() < crossover) {
         for (Eigen::Index j = 0; j < d; ++j)
-          if (rng.uniform() < 0.5) sbx_gene(a(j), b(j), bounds.lower(j), bounds.upper(j), sbx_exponent, rng);
+          if (rng.uniform() < 0.5)
+            sbx_gene(a(j), b(j), bounds.lower(j), bounds.upper(j), sbx_exponent, rng);
       }
       if (c + 1 < children) offspring.col(c + 1) = b;
     }
     for (Eigen::Index c = 0; c < children; ++c)
       for (Eigen::Index j = 0; j < d; ++j)
         if (rng.uniform() < mutation)
-          offspring(j, c) =
-              polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j),
-                                  mutation_exponent, rng);
+          offspring(j, c) = polynomial_mutation(offspring(j, c), bounds.lower(j), bounds.upper(j),
+                                                mutation_exponent, rng);
   };
   const auto select = [&] {
     // Elites by value (ties broken by index, so the order is deterministic).
@@ -133,27 +133,30 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> ga_optimizer_entry() {
   return optimizer_entry(
-    {"ga",
-      "Real-coded GA: tournament, SBX, polynomial mutation, elitism (Deb & "
-      "Agrawal 1995)",
-      {
-        ParameterSpec::choice("preset", {"default", "ma2017"},
-                              "default: crossover 0.9, mutation 1/D, eta_c 20 (Deb 2001); ma2017: "
-                              "population 20, crossover 0.8, mutation 0.2, eta_c 15, eta_m 20, "
-                              "elites 1, tournament 2 (the GA of Ma, Wu & Ding 2017); given "
-                              "fields win")
-            .alias("paper", "ma2017"),
-        ParameterSpec::integer("population", 20, 4, 100000, "individuals per generation"),
-        ParameterSpec::real("crossover", 0.9, 0.0, 1.0, "probability that a pair undergoes SBX"),
-        ParameterSpec::real("mutation", -1.0, -1.0, 1.0,
-                            "per-gene polynomial mutation probability; -1 means 1/D"),
-        ParameterSpec::real("eta_c", 20.0, 0.0, 1000.0, "SBX distribution index"),
-        ParameterSpec::real("eta_m", 20.0, 0.0, 1000.0, "polynomial mutation distribution index"),
-        ParameterSpec::integer("elites", 1, 0, 100000, "best individuals copied unchanged"),
-        ParameterSpec::integer("tournament", 2, 1, 100000, "tournament size"),
-      },
-      ga::configure, ga::run,
-      {{"ma2017", R"({"population": 20, "crossover": 0.8, "mutation": 0.2, "eta_c": 15.0,
+      {"ga",
+       "Real-coded GA: tournament, SBX, polynomial mutation, elitism (Deb & "
+       "Agrawal 1995)",
+       {
+           ParameterSpec::choice(
+               "preset", {"default", "ma2017"},
+               "default: crossover 0.9, mutation 1/D, eta_c 20 (Deb 2001); ma2017: "
+               "population 20, crossover 0.8, mutation 0.2, eta_c 15, eta_m 20, "
+               "elites 1, tournament 2 (the GA of Ma, Wu & Ding 2017); given "
+               "fields win")
+               .alias("paper", "ma2017"),
+           ParameterSpec::integer("population", 20, 4, 100000, "individuals per generation"),
+           ParameterSpec::real("crossover", 0.9, 0.0, 1.0, "probability that a pair undergoes SBX"),
+           ParameterSpec::real("mutation", -1.0, -1.0, 1.0,
+                               "per-gene polynomial mutation probability; -1 means 1/D"),
+           ParameterSpec::real("eta_c", 20.0, 0.0, 1000.0, "SBX distribution index"),
+           ParameterSpec::real("eta_m", 20.0, 0.0, 1000.0,
+                               "polynomial mutation distribution index"),
+           ParameterSpec::integer("elites", 1, 0, 100000, "best individuals copied unchanged"),
+           ParameterSpec::integer("tournament", 2, 1, 100000, "tournament size"),
+       },
+       ga::configure,
+       ga::run,
+       {{"ma2017", R"({"population": 20, "crossover": 0.8, "mutation": 0.2, "eta_c": 15.0,
                       "eta_m": 20.0, "elites": 1, "tournament": 2})"}}});
 }
 

@@ -32,7 +32,7 @@
 // paper's settings: 0.61. Stronger selection alone does not cure it: (mu +
 // lambda) survival with mutation 0.2 gave 5.2, and with 1/D 9e-4 (worse than
 // generational with one elite), so the GA keeps its generational scheme.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

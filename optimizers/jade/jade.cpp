@@ -1,13 +1,13 @@
-#include "optbench/optimizers/jade/jade.hpp"
+#include "jade.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
-#include "optbench/optimizers/de/pbest.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
+#include "../de/pbest.hpp"
 
 namespace optbench {
 namespace {
@@ -80,18 +80,19 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> jade_optimizer_entry() {
   return optimizer_entry(
-    {"jade",
-      "JADE: adaptive DE, current-to-pbest/1 with archive (Zhang & Sanderson "
-      "2009)",
-      {
-        ParameterSpec::integer("population", 0, 0, 1000000,
-                               "NP (>= 4); 0 means max(30, D)"),
-        ParameterSpec::real("c", 0.1, 0.0, 1.0, "learning rate of mu_CR and mu_F"),
-        ParameterSpec::real("p", 0.05, 0.0, 1.0,
-                            "pbest fraction: pbest among the best max(1, round(p * NP))"),
-        ParameterSpec::choice("archive", {"on", "off"}, "external archive of replaced parents (size NP)"),
-      },
-      jade::configure, jade::run});
+      {"jade",
+       "JADE: adaptive DE, current-to-pbest/1 with archive (Zhang & Sanderson "
+       "2009)",
+       {
+           ParameterSpec::integer("population", 0, 0, 1000000, "NP (>= 4); 0 means max(30, D)"),
+           ParameterSpec::real("c", 0.1, 0.0, 1.0, "learning rate of mu_CR and mu_F"),
+           ParameterSpec::real("p", 0.05, 0.0, 1.0,
+                               "pbest fraction: pbest among the best max(1, round(p * NP))"),
+           ParameterSpec::choice("archive", {"on", "off"},
+                                 "external archive of replaced parents (size NP)"),
+       },
+       jade::configure,
+       jade::run});
 }
 
 }  // namespace optbench

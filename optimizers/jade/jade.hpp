@@ -17,7 +17,7 @@
 // archive size NP. Population: the paper used NP = 30 at D = 30 and NP = 100
 // at D = 100; 0 (the default) means max(30, D), which matches both.
 // One generation is one batch of NP trials.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

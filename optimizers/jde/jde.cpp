@@ -1,13 +1,13 @@
-#include "optbench/optimizers/jde/jde.hpp"
+#include "jde.hpp"
 
 #include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
-#include "optbench/optimizers/de/pbest.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
+#include "../de/pbest.hpp"
 
 namespace optbench {
 namespace {
@@ -35,8 +35,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   Eigen::Index np = params.integer("population");
   const long reductions = params.integer("reductions");
   // The run's whole evaluation budget, split into reductions + 1 equal stages.
-  const double budget = static_cast<double>(evaluator.evaluations()) +
-                        static_cast<double>(evaluator.remaining());
+  const double budget =
+      static_cast<double>(evaluator.evaluations()) + static_cast<double>(evaluator.remaining());
   long stage = 0;
   const double tau1 = params.real("tau1"), tau2 = params.real("tau2");
   // F_l and F_u as given, or (-1) F_l = sqrt(1 / NP), Zaharie's critical F
@@ -137,28 +137,29 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> jde_optimizer_entry() {
   return optimizer_entry(
-    {"jde",
-      "jDE: self-adaptive F and CR, DE/rand/1/bin (Brest et al. 2006)",
-      {
-        ParameterSpec::integer("population", 20, 4, 1000000, "NP, vectors per generation"),
-        ParameterSpec::real("tau1", 0.1, 0.0, 1.0, "probability of redrawing F"),
-        ParameterSpec::real("tau2", 0.1, 0.0, 1.0, "probability of redrawing CR"),
-        ParameterSpec::real("F_lower", -1.0, -1.0, 2.0,
-                            "F_l: a redrawn F is F_l + rand * F_u; -1 means sqrt(1/NP), "
-                            "Zaharie's critical F (the paper: 0.1)"),
-        ParameterSpec::real("F_upper", -1.0, -1.0, 2.0,
-                            "F_u: a redrawn F is F_l + rand * F_u; -1 means 1 - F_l (the "
-                            "paper: 0.9)"),
-        ParameterSpec::real("F_init", 0.5, 0.0, 2.0, "initial F of every individual"),
-        ParameterSpec::real("CR_init", 0.9, 0.0, 1.0, "initial CR of every individual"),
-        ParameterSpec::integer("reductions", 0, 0, 20,
-                               "dynNP-jDE: halvings of the population, at equal shares of the "
-                               "budget (0: none, the paper's jDE)"),
-        ParameterSpec::choice("restarts", {"on", "off"},
-                              "restart from a new uniform population once all values lie "
-                              "within 1e-12 of each other"),
-      },
-      jde::configure, jde::run});
+      {"jde",
+       "jDE: self-adaptive F and CR, DE/rand/1/bin (Brest et al. 2006)",
+       {
+           ParameterSpec::integer("population", 20, 4, 1000000, "NP, vectors per generation"),
+           ParameterSpec::real("tau1", 0.1, 0.0, 1.0, "probability of redrawing F"),
+           ParameterSpec::real("tau2", 0.1, 0.0, 1.0, "probability of redrawing CR"),
+           ParameterSpec::real("F_lower", -1.0, -1.0, 2.0,
+                               "F_l: a redrawn F is F_l + rand * F_u; -1 means sqrt(1/NP), "
+                               "Zaharie's critical F (the paper: 0.1)"),
+           ParameterSpec::real("F_upper", -1.0, -1.0, 2.0,
+                               "F_u: a redrawn F is F_l + rand * F_u; -1 means 1 - F_l (the "
+                               "paper: 0.9)"),
+           ParameterSpec::real("F_init", 0.5, 0.0, 2.0, "initial F of every individual"),
+           ParameterSpec::real("CR_init", 0.9, 0.0, 1.0, "initial CR of every individual"),
+           ParameterSpec::integer("reductions", 0, 0, 20,
+                                  "dynNP-jDE: halvings of the population, at equal shares of the "
+                                  "budget (0: none, the paper's jDE)"),
+           ParameterSpec::choice("restarts", {"on", "off"},
+                                 "restart from a new uniform population once all values lie "
+                                 "within 1e-12 of each other"),
+       },
+       jde::configure,
+       jde::run});
 }
 
 }  // namespace optbench

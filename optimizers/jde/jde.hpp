@@ -25,9 +25,8 @@
 // 0.1 Rosenbrock-30 runs crawl (200,000 evaluations: median 4.6, runs spread
 // between 0 and 20, none restarted). With F_l = sqrt(1 / NP) the Rosenbrock-30
 // median falls to about 1e-5 and the BBOB losses against pagmo2's de1220 at
-// 20,000 evaluations from 5 to 2 (results/optimizer-quality.md). "F_lower": 0.1, "F_upper": 0.9 give the
-// paper's range.
-// Population 20 by default. The paper used NP = 100 for its 30-D benchmarks
+// 20,000 evaluations from 5 to 2 (results/optimizer-quality.md). "F_lower": 0.1, "F_upper": 0.9
+// give the paper's range. Population 20 by default. The paper used NP = 100 for its 30-D benchmarks
 // with 1,500 to 20,000 generations; at 2,000 D to 10^4 D evaluations on
 // BBOB D = 10 that leaves 200 to 1,000 generations and lost to pagmo2's
 // sade (jDE at population 20) on 14 (20,000 evaluations) and 9 (100,000) of
@@ -53,7 +52,7 @@
 // Out-of-box components go to the parent midpoint (Price, Storn & Lampinen
 // 2005, as in `de`; the paper does not state its rule).
 // One generation is one batch of NP trials.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

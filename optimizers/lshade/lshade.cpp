@@ -1,4 +1,4 @@
-#include "optbench/optimizers/lshade/lshade.hpp"
+#include "lshade.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
-#include "optbench/optimizers/de/pbest.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
+#include "../de/pbest.hpp"
 
 namespace optbench {
 namespace {
@@ -52,8 +52,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
   const double p = params.real("p");
   const auto h = static_cast<std::size_t>(params.integer("memory"));
   // MAX_NFE of the paper: this run's whole evaluation budget.
-  const double max_nfe = static_cast<double>(evaluator.evaluations()) +
-                         static_cast<double>(evaluator.remaining());
+  const double max_nfe =
+      static_cast<double>(evaluator.evaluations()) + static_cast<double>(evaluator.remaining());
   const double nfe0 = static_cast<double>(evaluator.evaluations());
   auto archive_capacity = [&](Eigen::Index np) {
     return static_cast<Eigen::Index>(std::lround(arc_rate * static_cast<double>(np)));
@@ -110,8 +110,8 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
     }
     if (!s_cr.empty()) {
       const double max_cr = *std::max_element(s_cr.begin(), s_cr.end());
-      m_cr[k] = (m_cr[k] == kTerminal || max_cr == 0.0) ? kTerminal
-                                                        : weighted_lehmer_mean(s_cr, s_delta);
+      m_cr[k] =
+          (m_cr[k] == kTerminal || max_cr == 0.0) ? kTerminal : weighted_lehmer_mean(s_cr, s_delta);
       m_f[k] = weighted_lehmer_mean(s_f, s_delta);
       k = (k + 1) % h;
     }
@@ -152,21 +152,23 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> lshade_optimizer_entry() {
   return optimizer_entry(
-    {"lshade",
-      "L-SHADE: success-history adaptive DE with linear population size "
-      "reduction (Tanabe & Fukunaga 2014)",
-      {
-        ParameterSpec::integer("population", 0, 0, 1000000,
-                               "initial population N_init; 0 means 18 * D (at least min_population)"),
-        ParameterSpec::integer("min_population", 4, 4, 1000000,
-                               "N_min, the population size at the end of the budget"),
-        ParameterSpec::real("archive_rate", 2.6, 0.0, 100.0,
-                            "r_arc: archive capacity = round(r_arc * NP)"),
-        ParameterSpec::real("p", 0.11, 0.0, 1.0,
-                            "pbest fraction: pbest among the best max(2, round(p * NP))"),
-        ParameterSpec::integer("memory", 6, 1, 1000, "H, success-history memory slots"),
-      },
-      lshade::configure, lshade::run});
+      {"lshade",
+       "L-SHADE: success-history adaptive DE with linear population size "
+       "reduction (Tanabe & Fukunaga 2014)",
+       {
+           ParameterSpec::integer(
+               "population", 0, 0, 1000000,
+               "initial population N_init; 0 means 18 * D (at least min_population)"),
+           ParameterSpec::integer("min_population", 4, 4, 1000000,
+                                  "N_min, the population size at the end of the budget"),
+           ParameterSpec::real("archive_rate", 2.6, 0.0, 100.0,
+                               "r_arc: archive capacity = round(r_arc * NP)"),
+           ParameterSpec::real("p", 0.11, 0.0, 1.0,
+                               "pbest fraction: pbest among the best max(2, round(p * NP))"),
+           ParameterSpec::integer("memory", 6, 1, 1000, "H, success-history memory slots"),
+       },
+       lshade::configure,
+       lshade::run});
 }
 
 }  // namespace optbench

@@ -26,7 +26,7 @@
 // Defaults are the paper's CEC 2014 settings: N_init = 18 D, N_min = 4,
 // r_arc = 2.6, p = 0.11, H = 6, memories initialised to 0.5.
 // One generation is one batch of NP trials.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

@@ -1,12 +1,12 @@
-#include "optbench/optimizers/pso/pso.hpp"
+#include "pso.hpp"
 
 #include <algorithm>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/common.hpp"
+#include "../../core/errors.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 namespace {
@@ -102,25 +102,28 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> pso_optimizer_entry() {
   return optimizer_entry(
-    {"pso",
-      "PSO with constriction, lbest ring or gbest topology (Clerc & Kennedy "
-      "2002)",
-      {
-        ParameterSpec::choice("preset", {"default", "ma2017"},
-                              "default: ring topology (lbest); ma2017: global best (the PSO of "
-                              "the ma2017 study); given fields win")
-            .alias("paper", "ma2017"),
-        ParameterSpec::choice("topology", {"ring", "gbest"},
-                              "ring: best of the `neighbours` particles on each side (lbest-k); "
-                              "gbest: best of the swarm"),
-        ParameterSpec::integer("neighbours", 2, 1, 100000, "ring: neighbours on each side"),
-        ParameterSpec::integer("swarm", 20, 2, 100000, "particles"),
-        ParameterSpec::real("chi", 0.7298, 0.0, 1.0, "constriction coefficient"),
-        ParameterSpec::real("c1", 1.49618, 0.0, 10.0, "cognitive acceleration"),
-        ParameterSpec::real("c2", 1.49618, 0.0, 10.0, "social acceleration"),
-        ParameterSpec::real("vmax", 0.5, 1e-6, 10.0, "velocity clamp as a fraction of the box width"),
-      },
-      {}, pso::run, {{"ma2017", R"({"topology": "gbest"})"}}});
+      {"pso",
+       "PSO with constriction, lbest ring or gbest topology (Clerc & Kennedy "
+       "2002)",
+       {
+           ParameterSpec::choice("preset", {"default", "ma2017"},
+                                 "default: ring topology (lbest); ma2017: global best (the PSO of "
+                                 "the ma2017 study); given fields win")
+               .alias("paper", "ma2017"),
+           ParameterSpec::choice("topology", {"ring", "gbest"},
+                                 "ring: best of the `neighbours` particles on each side (lbest-k); "
+                                 "gbest: best of the swarm"),
+           ParameterSpec::integer("neighbours", 2, 1, 100000, "ring: neighbours on each side"),
+           ParameterSpec::integer("swarm", 20, 2, 100000, "particles"),
+           ParameterSpec::real("chi", 0.7298, 0.0, 1.0, "constriction coefficient"),
+           ParameterSpec::real("c1", 1.49618, 0.0, 10.0, "cognitive acceleration"),
+           ParameterSpec::real("c2", 1.49618, 0.0, 10.0, "social acceleration"),
+           ParameterSpec::real("vmax", 0.5, 1e-6, 10.0,
+                               "velocity clamp as a fraction of the box width"),
+       },
+       {},
+       pso::run,
+       {{"ma2017", R"({"topology": "gbest"})"}}});
 }
 
 }  // namespace optbench

@@ -29,7 +29,7 @@
 // swarm 20, 7 seeds, medians: gbest 64.7; ring k = 1 with itself 59.7; ring
 // k = 2 without itself 48.8; pagmo2 2.18 `pso` defaults (asynchronous lbest,
 // k = 2): 53.7; its gbest: 71.6. Sphere-30: ring k = 2 3e-97, gbest 1e-105.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

@@ -1,10 +1,10 @@
-#include "optbench/optimizers/random/random_search.hpp"
+#include "random_search.hpp"
 
 #include <algorithm>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/optimizers/common.hpp"
+#include "../common.hpp"
 
 namespace optbench {
 namespace {
@@ -37,12 +37,14 @@ void run(const Parameters& params, Evaluator& evaluator, Rng& rng) {
 
 RegistryEntry<Optimizer> random_optimizer_entry() {
   return optimizer_entry(
-    {"random",
-      "Uniform random search in the box (baseline)",
-      {
-        ParameterSpec::integer("batch", 100, 1, 1000000, "candidates drawn and evaluated per iteration"),
-      },
-      {}, random_search::run});
+      {"random",
+       "Uniform random search in the box (baseline)",
+       {
+           ParameterSpec::integer("batch", 100, 1, 1000000,
+                                  "candidates drawn and evaluated per iteration"),
+       },
+       {},
+       random_search::run});
 }
 
 }  // namespace optbench

@@ -7,7 +7,7 @@
 // Batched: each iteration draws `batch` candidates (default 100) and
 // evaluates them in one call; the draws come from the run's Rng in candidate
 // order, so results do not depend on the thread count.
-#include "optbench/core/optimizer.hpp"
+#include "../../core/optimizer.hpp"
 
 namespace optbench {
 

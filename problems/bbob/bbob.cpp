@@ -1,4 +1,4 @@
-#include "optbench/problems/bbob/bbob.hpp"
+#include "bbob.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/bbob/legacy_random.hpp"
+#include "../../core/errors.hpp"
+#include "legacy_random.hpp"
 
 namespace optbench::bbob {
 
@@ -149,8 +149,7 @@ std::vector<std::size_t> argsort(const std::vector<double>& values) {
 BbobProblem::BbobProblem(int function, long instance, long dimension)
     : function_(function), instance_(instance), d_(0), fopt_(0.0) {
   if (function < 1 || function > 24)
-    throw ConfigError("bbob.function = " + std::to_string(function) +
-                      " is out of range [1, 24]");
+    throw ConfigError("bbob.function = " + std::to_string(function) + " is out of range [1, 24]");
   if (instance < 1 || instance > kMaxInstance)
     throw ConfigError("bbob.instance = " + std::to_string(instance) + " is out of range [1, " +
                       std::to_string(kMaxInstance) + "]");
@@ -185,8 +184,7 @@ void BbobProblem::setup() {
   };
 
   switch (f) {
-    case 1:
-      break;
+    case 1: break;
     case 2:
     case 10:
       w_ = powers(1e6, d);
@@ -221,8 +219,8 @@ void BbobProblem::setup() {
       const std::vector<double> q = rotation_q();
       m_.resize(d * d);
       for (std::size_t i = 0; i < d; ++i) {
-        const double c = std::sqrt(std::pow(100.0 / 10.0, static_cast<double>(i) /
-                                                               static_cast<double>(d - 1)));
+        const double c =
+            std::sqrt(std::pow(100.0 / 10.0, static_cast<double>(i) / static_cast<double>(d - 1)));
         for (std::size_t j = 0; j < d; ++j) m_[i * d + j] = c * q[i * d + j];
       }
       r_ = rotation_r();
@@ -248,9 +246,7 @@ void BbobProblem::setup() {
       set_reported(best);
       break;
     }
-    case 11:
-      r_ = rotation_r();
-      break;
+    case 11: r_ = rotation_r(); break;
     case 12:
       xopt = legacy_xopt(seed + 1000000, d);
       r_ = rotation_r();
@@ -317,11 +313,10 @@ void BbobProblem::setup() {
       condition[0] = global_condition;
       peak_height_.assign(peaks, 10.0);
       for (std::size_t i = 1; i < peaks; ++i) {
-        condition[i] = std::pow(max_condition, static_cast<double>(order[i - 1]) /
-                                                   static_cast<double>(peaks - 2));
-        peak_height_[i] = static_cast<double>(i - 1) / static_cast<double>(peaks - 2) *
-                              (9.1 - 1.1) +
-                          1.1;
+        condition[i] = std::pow(max_condition,
+                                static_cast<double>(order[i - 1]) / static_cast<double>(peaks - 2));
+        peak_height_[i] =
+            static_cast<double>(i - 1) / static_cast<double>(peaks - 2) * (9.1 - 1.1) + 1.1;
       }
       peak_scale_.resize(peaks * d);
       for (std::size_t p = 0; p < peaks; ++p) {
@@ -369,11 +364,9 @@ void BbobProblem::setup() {
       set_reported(best);
       break;
     }
-    default:
-      break;
+    default: break;
   }
-  if (shift_.empty() && f != 5 && f != 9 && f != 19 && f != 21 && f != 22 && f != 24)
-    shift_ = xopt;
+  if (shift_.empty() && f != 5 && f != 9 && f != 19 && f != 21 && f != 22 && f != 24) shift_ = xopt;
   if (xopt_.size() == 0) set_reported(xopt);
 }
 
@@ -459,7 +452,8 @@ double BbobProblem::value(const double* x) const {
       mat_vec(m_.data(), a, b, d);
       const double z1 = b[0];
       for (int i = 0; i < d; ++i)
-        b[i] = std::fabs(b[i]) > 0.5 ? std::floor(b[i] + 0.5) : std::floor(10.0 * b[i] + 0.5) / 10.0;
+        b[i] =
+            std::fabs(b[i]) > 0.5 ? std::floor(b[i] + 0.5) : std::floor(10.0 * b[i] + 0.5) / 10.0;
       mat_vec(r_.data(), b, a, d);
       double sum = 0.0;
       for (int i = 0; i < d; ++i) sum += w_[static_cast<std::size_t>(i)] * a[i] * a[i];
@@ -534,7 +528,8 @@ double BbobProblem::value(const double* x) const {
       mat_vec(m_.data(), b, a, d);
       double sum = 0.0;
       for (int i = 0; i < d; ++i)
-        for (std::size_t k = 0; k < 12; ++k) sum += std::cos(kTwoPi * (a[i] + 0.5) * w2_[k]) * w_[k];
+        for (std::size_t k = 0; k < 12; ++k)
+          sum += std::cos(kTwoPi * (a[i] + 0.5) * w2_[k]) * w_[k];
       const double base = sum / static_cast<double>(d) - c1_;
       return 10.0 * std::pow(base, 3.0) + fopt_ + c2_ * penalty;
     }
@@ -572,8 +567,7 @@ double BbobProblem::value(const double* x) const {
       for (int i = 1; i < d; ++i) b[i] = a[i] + 0.25 * (a[i - 1] - shift[i - 1]);
       double penalty = 0.0, sum = 0.0;
       for (int i = 0; i < d; ++i) {
-        const double z =
-            100.0 * (w_[static_cast<std::size_t>(i)] * (b[i] - shift[i]) + shift[i]);
+        const double z = 100.0 * (w_[static_cast<std::size_t>(i)] * (b[i] - shift[i]) + shift[i]);
         const double excess = std::fabs(z) - 500.0;
         if (excess > 0.0) penalty += excess * excess;
         sum += z * std::sin(std::sqrt(std::fabs(z)));
@@ -644,8 +638,7 @@ double BbobProblem::value(const double* x) const {
       return (sum0 <= second ? sum0 : second) + 10.0 * (static_cast<double>(d) - cosines) +
              1e4 * penalty + fopt_;
     }
-    default:
-      return 0.0;
+    default: return 0.0;
   }
 }
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13

@@ -1,4 +1,4 @@
-#include "optbench/problems/bbob/legacy_random.hpp"
+#include "legacy_random.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "optbench/problems/classic/functions.hpp"
+#include "functions.hpp"
 
 #include <cmath>
 #include <numbers>

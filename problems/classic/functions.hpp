@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/registry.hpp"
 
 namespace optbench {
 

@@ -1,4 +1,4 @@
-#include "optbench/problems/command/command_problem.hpp"
+#include "command_problem.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -21,11 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/problems/command/process_tree.hpp"
-#include "optbench/problems/command/reply.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/json_input.hpp"
+#include "../../core/parameters.hpp"
+#include "process_tree.hpp"
+#include "reply.hpp"
 
 extern char** environ;
 
@@ -69,11 +69,11 @@ std::string exit_text(int status) {
 struct CommandProblem::Child {
   pid_t pid = -1;
   int fd = -1;
-  ino_t socket_inode = 0;  // the program's end of the pair (found in /proc by it)
-  bool ended = false;      // the program exited (a zombie until kill_now reaps it)
-  int end_status = 0;      // its wait status, once ended
+  ino_t socket_inode = 0;    // the program's end of the pair (found in /proc by it)
+  bool ended = false;        // the program exited (a zombie until kill_now reaps it)
+  int end_status = 0;        // its wait status, once ended
   std::int64_t replies = 0;  // valid replies since this start
-  std::string pending;     // bytes read after the last complete line
+  std::string pending;       // bytes read after the last complete line
 
   [[nodiscard]] bool running() const { return pid > 0; }
 
@@ -167,9 +167,7 @@ struct CommandProblem::Child {
     kill_now(started);
   }
 
-  [[noreturn]] void throw_ended() const {
-    throw ChildFault{Fault::crashed, ended_text};
-  }
+  [[noreturn]] void throw_ended() const { throw ChildFault{Fault::crashed, ended_text}; }
 
   void send_line(const std::string& line, Clock::time_point deadline) {
     std::size_t sent = 0;
@@ -203,8 +201,8 @@ struct CommandProblem::Child {
       if (n == 0) return false;
       if (errno == EINTR) continue;
       if (errno == EAGAIN || errno == EWOULDBLOCK) return true;
-      throw ChildFault{Fault::crashed,
-                       std::string("reading from the program failed (") + std::strerror(errno) + ")"};
+      throw ChildFault{Fault::crashed, std::string("reading from the program failed (") +
+                                           std::strerror(errno) + ")"};
     }
   }
 
@@ -217,8 +215,8 @@ struct CommandProblem::Child {
         return line;
       }
       if (pending.size() > kMaxJsonBytes)
-        throw ChildFault{Fault::garbled, "reply line longer than " +
-                                             std::to_string(kMaxJsonBytes) + " bytes"};
+        throw ChildFault{Fault::garbled,
+                         "reply line longer than " + std::to_string(kMaxJsonBytes) + " bytes"};
       if (program_ended()) {
         // What it wrote before it exited still counts; then no waiting on a
         // socket that a child it left behind may hold open.
@@ -234,8 +232,7 @@ struct CommandProblem::Child {
         if (Clock::now() < deadline) continue;
         throw ChildFault{Fault::hung, "no reply within the time limit"};
       }
-      if (!receive(0))
-        throw ChildFault{Fault::crashed, ended_text};
+      if (!receive(0)) throw ChildFault{Fault::crashed, ended_text};
     }
   }
 };
@@ -269,8 +266,10 @@ CommandProblem::~CommandProblem() {
   text << "optbench: command '" << shorten_for_message(options_.command, 200) << "': " << f.crashed
        << " crashed, " << f.hung << " hung, " << f.garbled << " garbled of " << f.requests
        << " requests, " << f.starts << " starts";
-  if (!run_error_.empty()) text << "; stopped: " << run_error_;
-  else text << "; first: " << first_failure_;
+  if (!run_error_.empty())
+    text << "; stopped: " << run_error_;
+  else
+    text << "; first: " << first_failure_;
   std::cerr << text.str() << "\n";
 }
 
@@ -367,9 +366,9 @@ void CommandProblem::reserve_start() const {
   std::lock_guard lock(mutex_);
   if (!run_error_.empty()) throw RunError(run_error_);
   if (starts_.load() >= options_.max_starts) {
-    run_error_ = "command: the program was started max_starts = " +
-                 std::to_string(options_.max_starts) + " times; the run stops (last failure: " +
-                 last_failure_ + ")";
+    run_error_ =
+        "command: the program was started max_starts = " + std::to_string(options_.max_starts) +
+        " times; the run stops (last failure: " + last_failure_ + ")";
     throw RunError(run_error_);
   }
   ++starts_;
@@ -434,8 +433,11 @@ nlohmann::json CommandProblem::describe(const VectorRef& x) const {
     out["error"] = e.what();
   }
   const auto f = failures();
-  out["failures"] = {{"crashed", f.crashed}, {"hung", f.hung}, {"garbled", f.garbled},
-                     {"starts", f.starts}, {"requests", f.requests}};
+  out["failures"] = {{"crashed", f.crashed},
+                     {"hung", f.hung},
+                     {"garbled", f.garbled},
+                     {"starts", f.starts},
+                     {"requests", f.requests}};
   return out;
 }
 

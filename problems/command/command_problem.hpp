@@ -28,20 +28,20 @@
 #include <string>
 #include <vector>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/registry.hpp"
 
 namespace optbench::command {
 
 struct CommandOptions {
-  std::string command;      // run by /bin/sh -c (arguments and redirections allowed)
+  std::string command;  // run by /bin/sh -c (arguments and redirections allowed)
   int dimension = 1;
   double lower = -1.0, upper = 1.0;  // the same box in every coordinate
-  double timeout = 10.0;    // seconds per candidate for a reply; the batch gets count x timeout
+  double timeout = 10.0;  // seconds per candidate for a reply; the batch gets count x timeout
   double startup_timeout = 30.0;  // extra seconds for the first reply after a (re)start
-  int processes = 1;        // children at most (the pool size)
-  int max_starts = 100;     // program starts at most; then the run stops (RunError)
-  int max_start_failures = 3;  // failed starts before any valid reply; then the run stops
+  int processes = 1;              // children at most (the pool size)
+  int max_starts = 100;           // program starts at most; then the run stops (RunError)
+  int max_start_failures = 3;     // failed starts before any valid reply; then the run stops
 };
 
 // Failures by kind (each also reaches the evaluator as an exception).

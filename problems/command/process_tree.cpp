@@ -1,4 +1,4 @@
-#include "optbench/problems/command/process_tree.hpp"
+#include "process_tree.hpp"
 
 #include <dirent.h>
 #include <signal.h>

@@ -1,12 +1,12 @@
-#include "optbench/problems/command/reply.hpp"
+#include "reply.hpp"
 
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/core/json_reader.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/json_input.hpp"
+#include "../../core/json_reader.hpp"
 
 namespace optbench::command {
 

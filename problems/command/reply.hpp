@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "optbench/core/types.hpp"
+#include "../../core/types.hpp"
 
 namespace optbench::command {
 

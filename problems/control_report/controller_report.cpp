@@ -1,4 +1,4 @@
-#include "optbench/problems/control_report/controller_report.hpp"
+#include "controller_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include <Eigen/LU>
 
-#include "optbench/control/control.hpp"
-#include "optbench/control/controller_json.hpp"
-#include "optbench/core/number_text.hpp"
+#include "../../control/control.hpp"
+#include "../../control/controller_json.hpp"
+#include "../../core/number_text.hpp"
 
 namespace optbench {
 
@@ -30,8 +30,7 @@ bool is_named_matrix(const json& m) {
 
 std::string name_at(const json& names, Eigen::Index i) {
   const auto k = static_cast<std::size_t>(i);
-  return k < names.size() && names[k].is_string() ? names[k].get<std::string>()
-                                                  : std::to_string(i);
+  return k < names.size() && names[k].is_string() ? names[k].get<std::string>() : std::to_string(i);
 }
 
 // Numbers in the controller tables: four significant digits, a dash for a
@@ -49,8 +48,7 @@ std::string cell_number(const json& v) {
 
 std::string list_text(const json& values) {
   std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? ", " : "") + cell_number(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + cell_number(values[i]);
   return out + "]";
 }
 
@@ -62,8 +60,7 @@ std::vector<std::string> gain_names(const json& matrices) {
   for (const auto& [name, m] : matrices.items()) {
     if (closed_loop_matrices.count(name) || !is_named_matrix(m)) continue;
     const auto underscore = name.find('_');
-    if (underscore != std::string::npos && matrices.contains(name.substr(0, underscore)))
-      continue;
+    if (underscore != std::string::npos && matrices.contains(name.substr(0, underscore))) continue;
     names.push_back(name);
   }
   return names;
@@ -90,9 +87,9 @@ void weights_line(std::ostringstream& md, const json& w) {
   if (w.contains("n")) md << " n = 10^z = " << list_text(w["n"]) << ";";
   md << " F = " << cell_number(w.value("f", json(nullptr))) << " (ITAE "
      << cell_number(w.value("itae", json(nullptr))) << ", effort "
-     << cell_number(w.value("effort", json(nullptr))) << "; l1 = "
-     << cell_number(w.value("l1", json(nullptr))) << ", l2 = "
-     << cell_number(w.value("l2", json(nullptr))) << ").\n\n";
+     << cell_number(w.value("effort", json(nullptr)))
+     << "; l1 = " << cell_number(w.value("l1", json(nullptr)))
+     << ", l2 = " << cell_number(w.value("l2", json(nullptr))) << ").\n\n";
 }
 
 void step_table(std::ostringstream& md, const json& summary) {
@@ -134,9 +131,8 @@ void margin_table(std::ostringstream& md, const json& margins) {
     md << "| " << m.value("input", std::string("?")) << " | "
        << margin_text(m, "gain_margin_upper_db") << " | "
        << (lower.is_null() ? std::string("−∞") : cell_number(lower)) << " | "
-       << margin_text(m, "phase_margin_deg") << " | "
-       << crossover_text(m, "phase_crossover_rad_s") << " | "
-       << crossover_text(m, "gain_crossover_rad_s") << " |";
+       << margin_text(m, "phase_margin_deg") << " | " << crossover_text(m, "phase_crossover_rad_s")
+       << " | " << crossover_text(m, "gain_crossover_rad_s") << " |";
     if (disk)
       md << " " << cell_number(m.value("disk_gain_margin_db", json(nullptr))) << " | "
          << cell_number(m.value("disk_phase_margin_deg", json(nullptr))) << " |";
@@ -146,9 +142,10 @@ void margin_table(std::ostringstream& md, const json& margins) {
 }
 
 void design_markdown(std::ostringstream& md, const std::string& optimizer, const json& best) {
-  md << "#### " << optimizer << " (run " << best["run"] << ", value "
-     << cell_number(best["value"]) << ")\n\n";
-  const json* block = best.contains("description") ? controller_block(best["description"]) : nullptr;
+  md << "#### " << optimizer << " (run " << best["run"] << ", value " << cell_number(best["value"])
+     << ")\n\n";
+  const json* block =
+      best.contains("description") ? controller_block(best["description"]) : nullptr;
   if (!block) {
     std::string outcome = "?";
     if (best.contains("description") && best["description"].is_object())
@@ -254,9 +251,9 @@ json controller_summary(const json& controller) {
   json info = json::array();
   for (const auto& r : step_responses(controller, samples)) info.push_back(step_info(r));
   summary["step_info"] = info;
-  summary["step_info_source"] = "measured by the report on the ZOH closed loop, " +
-                                std::to_string(samples) + " samples of dt = " +
-                                cell_number(controller["dt"].get<double>()) + " s";
+  summary["step_info_source"] =
+      "measured by the report on the ZOH closed loop, " + std::to_string(samples) +
+      " samples of dt = " + cell_number(controller["dt"].get<double>()) + " s";
   return summary;
 }
 
@@ -295,7 +292,8 @@ std::string best_controller_markdown(const json& stats,
     const std::string figure = "step_responses_" + label;
     if (std::find(figure_files.begin(), figure_files.end(), figure) != figure_files.end())
       md << "Unit step of each reference from rest, on-axis output, best design of each "
-            "optimiser.\n\n![step responses " << label << "](figures/" << figure << ".png)\n\n";
+            "optimiser.\n\n![step responses "
+         << label << "](figures/" << figure << ".png)\n\n";
     for (const auto& o : p["optimizers"]) design_markdown(md, o["label"], o["best_design"]);
   }
   return md.str();

@@ -1,6 +1,6 @@
-#include "optbench/problems/control_report/section.hpp"
+#include "section.hpp"
 
-#include "optbench/problems/control_report/controller_report.hpp"
+#include "controller_report.hpp"
 
 namespace optbench::control_report {
 namespace {

@@ -4,7 +4,7 @@
 // stats.json's best_design.controller (step metrics, controller_summary),
 // DIR/step_responses.csv (the simulated step responses the figures draw)
 // and report.md's "Best controller per optimiser".
-#include "optbench/problems/report_sections.hpp"
+#include "../report_sections.hpp"
 
 namespace optbench::control_report {
 

@@ -1,4 +1,4 @@
-#include "optbench/problems/helicopter/controller_export.hpp"
+#include "controller_export.hpp"
 
 #include <cmath>
 #include <complex>
@@ -7,11 +7,11 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/controller_json.hpp"
-#include "optbench/control/crossings.hpp"
-#include "optbench/control/margins.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/helicopter/noise_objective.hpp"
+#include "../../control/controller_json.hpp"
+#include "../../control/crossings.hpp"
+#include "../../control/margins.hpp"
+#include "../../core/errors.hpp"
+#include "noise_objective.hpp"
 
 namespace optbench::heli {
 
@@ -29,7 +29,8 @@ const Names plant_input_names = {"col", "lat", "lon", "ped"};
 const Names inner_state_names = {"theta", "phi", "q", "p", "a_s", "b_s", "r", "psi"};
 const Names inner_integrator_names = {"int_phi", "int_theta", "int_psi"};
 const Names inner_input_names = {"lat", "lon", "ped"};
-const Names outer_state_names = {"p_N", "p_E", "p_D", "v_N", "v_E", "v_D", "int_N", "int_E", "int_D"};
+const Names outer_state_names = {"p_N", "p_E",   "p_D",   "v_N",  "v_E",
+                                 "v_D", "int_N", "int_E", "int_D"};
 const Names outer_output_names = {"a_N", "a_E", "a_D"};
 const Names conversion_output_names = {"a_x", "a_y", "a_z"};
 const Names conversion_input_names = {"col", "phi_r", "theta_r"};
@@ -37,8 +38,8 @@ const Names reference_names = {"P_ref_N", "P_ref_E", "P_ref_D"};
 
 Names closed_loop_state_names() {
   Names s = plant_state_names;
-  for (const char* n : {"p_N", "p_E", "p_D", "int_phi", "int_theta", "int_psi", "int_N", "int_E",
-                        "int_D"})
+  for (const char* n :
+       {"p_N", "p_E", "p_D", "int_phi", "int_theta", "int_psi", "int_N", "int_E", "int_D"})
     s.emplace_back(n);
   return s;
 }
@@ -64,8 +65,8 @@ ScalarMargins scalar_margins(const Matrix& a, const Matrix& b, const Matrix& c, 
   }
   // Crossings refined by bisection on log10(omega).
   const auto bisect = [](auto&& g, double x0, double x1) {
-    return control::kernels::bisect_sign_change(
-        g, x0, x1, [](double u, double v) { return 0.5 * (u + v); });
+    return control::kernels::bisect_sign_change(g, x0, x1,
+                                                [](double u, double v) { return 0.5 * (u + v); });
   };
   ScalarMargins m;
   control::kernels::classical_margins(grid, value, at, bisect, m);
@@ -94,7 +95,8 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
   json matrices = {
       {"K_x", named_matrix(d.K_x, inner_input_names, inner_state_names)},
       {"K_i", named_matrix(d.K_i, inner_input_names, inner_integrator_names)},
-      {"K", named_matrix(d.K, inner_input_names, concat(inner_state_names, inner_integrator_names))},
+      {"K",
+       named_matrix(d.K, inner_input_names, concat(inner_state_names, inner_integrator_names))},
       {"F", named_matrix(d.F_gain, outer_output_names, outer_state_names)},
       {"G_a", named_matrix(d.G_a, conversion_output_names, conversion_input_names)},
       {"A_cl", named_matrix(d.A_closed, states, states)},
@@ -108,8 +110,8 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
       {"K_i_matlab", named_matrix(-d.K_i, inner_input_names, inner_integrator_names)},
       {"K_matlab", named_matrix(control::matlab_integrator_sign(d.K, 8, 3), inner_input_names,
                                 concat(inner_state_names, inner_integrator_names))},
-      {"F_matlab", named_matrix(control::matlab_integrator_sign(d.F_gain, 6, 3),
-                                outer_output_names, outer_state_names)}};
+      {"F_matlab", named_matrix(control::matlab_integrator_sign(d.F_gain, 6, 3), outer_output_names,
+                                outer_state_names)}};
 
   // Step metrics of the on-axis position, 20 s at dt (as the fitness).
   const Eigen::PartialPivLU<Matrix> lu(d.A_closed);
@@ -130,8 +132,8 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
 
   // Loop-at-a-time margins at the plant input: channel i broken, others
   // closed; classical and balanced disk margins (control/margins.hpp).
-  const json margins = control::loop_margins_json(
-      plant_input_loop_margins(model, d, 3000, -4, 5), plant_input_names);
+  const json margins = control::loop_margins_json(plant_input_loop_margins(model, d, 3000, -4, 5),
+                                                  plant_input_names);
 
   json z = json::array(), n = json::array();
   for (double v : weights.n) {
@@ -147,8 +149,13 @@ json controller_export(const Model& model, const Weights& weights, const Fitness
            "u_out at psi = 0; closed loop x' = A_cl x + B_cl P_ref, y = C_cl x (continuous), "
            "x[k+1] = Phi x[k] + Gamma P_ref (ZOH, dt = 0.01 s)"},
           {"weights",
-           {{"z", z}, {"n", n}, {"l1", options.l1}, {"l2", options.l2}, {"f", fit.f},
-            {"itae", fit.itae}, {"effort", fit.effort}}},
+           {{"z", z},
+            {"n", n},
+            {"l1", options.l1},
+            {"l2", options.l2},
+            {"f", fit.f},
+            {"itae", fit.itae},
+            {"effort", fit.effort}}},
           {"dt", dt},
           {"matrices", matrices},
           {"step_info", steps},

@@ -31,8 +31,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/control/control.hpp"
-#include "optbench/problems/helicopter/design.hpp"
+#include "../../control/control.hpp"
+#include "design.hpp"
 
 namespace optbench::heli {
 

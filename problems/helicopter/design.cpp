@@ -1,13 +1,13 @@
-#include "optbench/problems/helicopter/design.hpp"
+#include "design.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/control/kernels.hpp"
-#include "optbench/problems/helicopter/simulation_kernel.hpp"
+#include "../../control/kernels.hpp"
+#include "../../core/errors.hpp"
+#include "simulation_kernel.hpp"
 
 namespace optbench::heli {
 
@@ -30,7 +30,7 @@ using M4x20 = Eigen::Matrix<double, 4, 20>;
 constexpr int inner_first_state = theta;
 constexpr int inner_first_input = lat;
 
-constexpr int samples = 2000;       // k = 1..2000 (DEFINITION.md section 5)
+constexpr int samples = 2000;  // k = 1..2000 (DEFINITION.md section 5)
 constexpr double sample_time = 0.01;
 
 // Plant and design-model matrices that depend on the model only.
@@ -41,7 +41,7 @@ struct PlantMatrices {
   M11x3 b_bar;  // [B_in; 0]
   M9 a_outer;   // p' = v, v' = a, x_p' = p
   M9x3 b_outer;
-  M3x11 c_g;    // body acceleration rows u', v', w' on [x_in; x_i], velocity terms dropped
+  M3x11 c_g;  // body acceleration rows u', v', w' on [x_in; x_i], velocity terms dropped
   Eigen::Vector3d d_g_col;  // their delta_col column
   M11x3 b_tilde;            // inputs [col phi_r theta_r] of the closed inner loop
 
@@ -85,8 +85,9 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   int iterations = 0;
   const auto status = ck::care_sign_function<N, 3>(a, b, q, r, p, g, iterations);
   if (status != ck::CareStatus::ok) {
-    if (why) *why = "sign-function Riccati solver failed (status " +
-                    std::to_string(static_cast<int>(status)) + ")";
+    if (why)
+      *why = "sign-function Riccati solver failed (status " +
+             std::to_string(static_cast<int>(status)) + ")";
     return false;
   }
   residual = ck::care_relative_residual<N>(a, g, q, p);
@@ -100,8 +101,9 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
     residual = candidate_residual;
   }
   if (!p.allFinite() || !(residual <= control::care_accept_below)) {
-    if (why) *why = "Riccati solution not finite or inaccurate (relative residual " +
-                    std::to_string(residual) + ")";
+    if (why)
+      *why = "Riccati solution not finite or inaccurate (relative residual " +
+             std::to_string(residual) + ")";
     return false;
   }
   gain.noalias() = b.transpose().lazyProduct(p);
@@ -116,7 +118,8 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
   }
   max_real = ck::max_real_eigenvalue<N>(closed);
   if (!(max_real < 0.0)) {
-    if (why) *why = "Riccati solution not stabilising (max Re eig = " + std::to_string(max_real) + ")";
+    if (why)
+      *why = "Riccati solution not stabilising (max Re eig = " + std::to_string(max_real) + ")";
     return false;
   }
   return true;
@@ -136,8 +139,8 @@ bool stabilising_riccati(const Eigen::Matrix<double, N, N>& a, const Eigen::Matr
 // Exact (no iteration), and the closed loop is stable for every finite w > 0.
 // The general solver is checked against it in tests/problems/helicopter.
 // Returns false when the weights give no finite positive radius.
-bool outer_lqi_closed_form(double n_north, double n_east, double n_down, double input_weight,
-                           M9& p, M3x9& gain) {
+bool outer_lqi_closed_form(double n_north, double n_east, double n_down, double input_weight, M9& p,
+                           M3x9& gain) {
   p.setZero();
   gain.setZero();
   const double axis_weights[3] = {n_north, n_east, n_down};
@@ -190,9 +193,9 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
   }
   if (!outer_lqi_closed_form(n[4], n[5], n[6], n[7], c.p_outer, c.f_gain)) {
     c.status = DesignStatus::outer_riccati_failed;
-    if (why) *why = "outer Riccati solution not finite (n5..n8 = " + std::to_string(n[4]) + ", " +
-                    std::to_string(n[5]) + ", " + std::to_string(n[6]) + ", " +
-                    std::to_string(n[7]) + ")";
+    if (why)
+      *why = "outer Riccati solution not finite (n5..n8 = " + std::to_string(n[4]) + ", " +
+             std::to_string(n[5]) + ", " + std::to_string(n[6]) + ", " + std::to_string(n[7]) + ")";
     return;
   }
 
@@ -206,8 +209,9 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
   c.g_a_condition = sv(2) > 0.0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
   if (!c.g_a.allFinite() || !(c.g_a_condition <= 1e12)) {
     c.status = DesignStatus::conversion_singular;
-    if (why) *why = "conversion unit G_a singular (condition number " +
-                    std::to_string(c.g_a_condition) + ")";
+    if (why)
+      *why =
+          "conversion unit G_a singular (condition number " + std::to_string(c.g_a_condition) + ")";
     return;
   }
   // u_tilde = G_a^-1 u_out = -(G_a^-1 F) x_bar_p, x_bar_p = [p v x_p], psi = 0.
@@ -226,7 +230,7 @@ void design_core(const PlantMatrices& plant, const Weights& weights, Core& c, st
   a.topLeftCorner<11, 11>() = plant.a;
   a.topRows<11>().noalias() += plant.b.lazyProduct(ci);
   for (int i = 0; i < 3; ++i) {
-    a(position_offset + i, u + i) = 1.0;                  // p' = [u v w] at psi = 0
+    a(position_offset + i, u + i) = 1.0;                        // p' = [u v w] at psi = 0
     a(outer_integrator_offset + i, position_offset + i) = 1.0;  // x_p' = p - P_ref
   }
   // x_i' = [phi - phi_r, theta - theta_r, psi - 0], phi_r = u_tilde_2, theta_r = u_tilde_3.
@@ -312,7 +316,8 @@ Design design_controller(const Model& model, const Weights& weights) {
     M9 q_outer = M9::Zero();
     for (int i = 0; i < 3; ++i) q_outer(6 + i, 6 + i) = weights.n[static_cast<std::size_t>(4 + i)];
     const M9 g_outer = plant.b_outer * plant.b_outer.transpose() / weights.n[7];
-    core.outer_residual = ck::care_relative_residual<9>(plant.a_outer, g_outer, q_outer, core.p_outer);
+    core.outer_residual =
+        ck::care_relative_residual<9>(plant.a_outer, g_outer, q_outer, core.p_outer);
     const M9 closed = plant.a_outer - plant.b_outer * core.f_gain;
     core.outer_max_real = ck::max_real_eigenvalue<9>(closed);
   }
@@ -375,9 +380,8 @@ Fitness FitnessEvaluator::evaluate(const Weights& weights, FitnessDetail detail)
     // part of their eigenvalues from the dominant eigenvalues of those
     // powers (the Francis QR of all 20 when that does not converge). Both
     // details run the same computation, so they give the same F.
-    const StepCosts costs =
-        step_costs(core.a_closed, core.c_input, sample_time, samples, stability_margin,
-                   detail == FitnessDetail::with_eigenvalues);
+    const StepCosts costs = step_costs(core.a_closed, core.c_input, sample_time, samples,
+                                       stability_margin, detail == FitnessDetail::with_eigenvalues);
     if (!costs.computed) return penalised(Fitness::Outcome::unstable, *costs.max_real);
     Fitness out;
     if (costs.max_real) {
@@ -516,9 +520,8 @@ LoopRecovery loop_recovery(const Design& design, double rho, const control::Vect
   out.target = control::singular_values(target_loop(design), omega);
   out.gap.resize(omega.size());
   for (Eigen::Index k = 0; k < omega.size(); ++k) {
-    out.gap(k) = (out.loop.col(k).array().log10() - out.target.col(k).array().log10())
-                     .abs()
-                     .maxCoeff();
+    out.gap(k) =
+        (out.loop.col(k).array().log10() - out.target.col(k).array().log10()).abs().maxCoeff();
     for (Eigen::Index i = 0; i < out.loop.rows(); ++i) {
       const double gap_db = std::abs(20.0 * std::log10(out.loop(i, k) / out.target(i, k)));
       out.gap_db = std::max(out.gap_db, gap_db);

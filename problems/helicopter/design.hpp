@@ -13,9 +13,9 @@
 
 #include <Eigen/Core>
 
-#include "optbench/core/types.hpp"
-#include "optbench/control/control.hpp"
-#include "optbench/problems/helicopter/model.hpp"
+#include "../../control/control.hpp"
+#include "../../core/types.hpp"
+#include "model.hpp"
 
 namespace optbench::heli {
 
@@ -59,9 +59,9 @@ InnerPlant inner_design_plant(const Model& model);
 // noise at the plant input (G = B_in), Q_f = rho I, R_f = I, and the inner
 // LQI gains.
 struct LqgController {
-  double rho = 0.0;             // 0: none designed (matrices empty)
-  control::Matrix L;            // Kalman gain (8x3)
-  control::CareSolution filter; // filter Riccati solution P_f and its residual
+  double rho = 0.0;              // 0: none designed (matrices empty)
+  control::Matrix L;             // Kalman gain (8x3)
+  control::CareSolution filter;  // filter Riccati solution P_f and its residual
   // Eq. 12 with x_i' = y - r: states [x_hat; x_i], inputs [r; y], output u_in.
   control::StateSpace controller;
   // With r = 0, u_in = -K_LQG(s) y; this is K_LQG (inputs y, output -u_in):
@@ -83,26 +83,26 @@ struct Design {
   std::string failure;  // why, when status != ok
 
   // Inner attitude LQI on [x_in; x_i], x_in = [theta phi q p a_s b_s r psi].
-  control::Matrix A_bar, B_bar;          // 11x11, 11x3
-  control::Matrix K, K_x, K_i;           // 3x11 = [K_x (3x8) K_i (3x3)]
-  control::Matrix P_inner;               // 11x11
-  double inner_residual = 0.0;           // relative Riccati residual
-  double inner_max_real = 0.0;           // max Re eig(A_bar - B_bar K)
+  control::Matrix A_bar, B_bar;  // 11x11, 11x3
+  control::Matrix K, K_x, K_i;   // 3x11 = [K_x (3x8) K_i (3x3)]
+  control::Matrix P_inner;       // 11x11
+  double inner_residual = 0.0;   // relative Riccati residual
+  double inner_max_real = 0.0;   // max Re eig(A_bar - B_bar K)
   // Outer position LQI on [p v x_p].
-  control::Matrix F_gain;                // 3x9
-  control::Matrix P_outer;               // 9x9
+  control::Matrix F_gain;   // 3x9
+  control::Matrix P_outer;  // 9x9
   double outer_residual = 0.0;
   double outer_max_real = 0.0;
   // Conversion unit: u_tilde = [col phi_r theta_r] = G_a^-1 u_out.
-  control::Matrix G_a;                   // 3x3
-  double G_a_condition = 0.0;            // 2-norm condition number
+  control::Matrix G_a;         // 3x3
+  double G_a_condition = 0.0;  // 2-norm condition number
   // 20-state closed loop, input P_ref (3); outputs: position (rows of the
   // state) and the plant inputs delta = C_input x (no feedthrough).
-  control::Matrix A_closed, B_closed;    // 20x20, 20x3
-  control::Matrix C_input;               // 4x20
+  control::Matrix A_closed, B_closed;  // 20x20, 20x3
+  control::Matrix C_input;             // 4x20
   Eigen::VectorXcd closed_loop_eigenvalues;
   double max_real_eig = 0.0;
-  bool stable = false;                   // max_real_eig < -1e-6 (DEFINITION.md section 5, check 2)
+  bool stable = false;  // max_real_eig < -1e-6 (DEFINITION.md section 5, check 2)
 
   Weights weights;   // what it was designed with
   InnerPlant plant;  // the inner design model the gains were computed on
@@ -175,9 +175,9 @@ Fitness evaluate_fitness(const Model& model, const Weights& weights,
 // for figures and for checking the fast path: one unit step of P_ref along
 // `axis` (0 N, 1 E, 2 D). Columns are t_k = k dt, k = 0..samples.
 struct StepResponse {
-  control::Vector time;     // samples + 1
-  control::Matrix states;   // 20 x (samples + 1)
-  control::Matrix inputs;   // 4 x (samples + 1): [col lat lon ped]
+  control::Vector time;    // samples + 1
+  control::Matrix states;  // 20 x (samples + 1)
+  control::Matrix inputs;  // 4 x (samples + 1): [col lat lon ped]
 };
 StepResponse simulate_step(const Design& design, int axis, double duration = 20.0,
                            double dt = 0.01);

@@ -1,4 +1,4 @@
-#include "optbench/problems/helicopter/model.hpp"
+#include "model.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/core/json_reader.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/file_io.hpp"
+#include "../../core/json_input.hpp"
+#include "../../core/json_reader.hpp"
 
 namespace optbench::heli {
 
@@ -49,15 +49,14 @@ struct Placement {
 };
 
 constexpr Placement a_placements[] = {
-    {u, u, "X_u"},     {v, v, "Y_v"},     {w, w, "Z_w"},     {w, a_s, "Z_a"},
-    {w, b_s, "Z_b"},   {w, r, "Z_r"},     {q, u, "M_u"},     {q, v, "M_v"},
-    {q, a_s, "M_a"},   {p, u, "L_u"},     {p, v, "L_v"},     {p, b_s, "L_b"},
-    {a_s, b_s, "A_b"}, {b_s, a_s, "B_a"}, {r, v, "N_v"},     {r, p, "N_p"},
-    {r, r, "N_r"}};
+    {u, u, "X_u"}, {v, v, "Y_v"},   {w, w, "Z_w"},     {w, a_s, "Z_a"},   {w, b_s, "Z_b"},
+    {w, r, "Z_r"}, {q, u, "M_u"},   {q, v, "M_v"},     {q, a_s, "M_a"},   {p, u, "L_u"},
+    {p, v, "L_v"}, {p, b_s, "L_b"}, {a_s, b_s, "A_b"}, {b_s, a_s, "B_a"}, {r, v, "N_v"},
+    {r, p, "N_p"}, {r, r, "N_r"}};
 
-constexpr Placement b_placements[] = {
-    {w, col, "Z_col"},   {a_s, lat, "A_lat"}, {a_s, lon, "A_lon"}, {b_s, lat, "B_lat"},
-    {b_s, lon, "B_lon"}, {r, col, "N_col"},   {r, ped, "N_ped"}};
+constexpr Placement b_placements[] = {{w, col, "Z_col"},   {a_s, lat, "A_lat"}, {a_s, lon, "A_lon"},
+                                      {b_s, lat, "B_lat"}, {b_s, lon, "B_lon"}, {r, col, "N_col"},
+                                      {r, ped, "N_ped"}};
 
 }  // namespace
 
@@ -90,15 +89,30 @@ Model::InputMatrix Model::b_matrix() const {
 std::string_view parameter_unit(std::string_view parameter) {
   // Stability derivatives in SI (DEFINITION.md section 1); stick inputs are normalised.
   static const std::pair<std::string_view, std::string_view> units[] = {
-      {"X_u", "1/s"},        {"Y_v", "1/s"},        {"Z_w", "1/s"},
-      {"Z_a", "m/(s^2 rad)"}, {"Z_b", "m/(s^2 rad)"}, {"Z_r", "m/(s rad)"},
-      {"M_u", "rad/(m s)"},  {"M_v", "rad/(m s)"},  {"M_a", "1/s^2"},
-      {"L_u", "rad/(m s)"},  {"L_v", "rad/(m s)"},  {"L_b", "1/s^2"},
-      {"tau", "s"},          {"A_b", "1/s"},        {"B_a", "1/s"},
-      {"N_v", "rad/(m s)"},  {"N_p", "1/s"},        {"N_r", "1/s"},
-      {"Z_col", "m/s^2 per stick unit"}, {"A_lat", "rad/s per stick unit"},
-      {"A_lon", "rad/s per stick unit"}, {"B_lat", "rad/s per stick unit"},
-      {"B_lon", "rad/s per stick unit"}, {"N_col", "rad/s^2 per stick unit"},
+      {"X_u", "1/s"},
+      {"Y_v", "1/s"},
+      {"Z_w", "1/s"},
+      {"Z_a", "m/(s^2 rad)"},
+      {"Z_b", "m/(s^2 rad)"},
+      {"Z_r", "m/(s rad)"},
+      {"M_u", "rad/(m s)"},
+      {"M_v", "rad/(m s)"},
+      {"M_a", "1/s^2"},
+      {"L_u", "rad/(m s)"},
+      {"L_v", "rad/(m s)"},
+      {"L_b", "1/s^2"},
+      {"tau", "s"},
+      {"A_b", "1/s"},
+      {"B_a", "1/s"},
+      {"N_v", "rad/(m s)"},
+      {"N_p", "1/s"},
+      {"N_r", "1/s"},
+      {"Z_col", "m/s^2 per stick unit"},
+      {"A_lat", "rad/s per stick unit"},
+      {"A_lon", "rad/s per stick unit"},
+      {"B_lat", "rad/s per stick unit"},
+      {"B_lon", "rad/s per stick unit"},
+      {"N_col", "rad/s^2 per stick unit"},
       {"N_ped", "rad/s^2 per stick unit"}};
   for (const auto& [name, unit] : units)
     if (name == parameter) return unit;
@@ -119,9 +133,9 @@ Model mettler_r50() {
       "B_lat, B_lon); yaw-gyro and stabiliser-bar states dropped. Table as given in "
       "problems/helicopter/DEFINITION.md, section 1.";
   const std::array<double, 25> values = {
-      -0.05046, -0.1539,   -0.6141,   -2.97119, -39.9898, 0.283555, -0.184088, -0.191929, 82.57,
-      -0.471457, 0.469816, 166.1,     0.04631,  -4.08551, 7.94861,  0.994521,  -3.525,    -4.129,
-      -13.972,  0.675232,  -2.168,    3.01879,  0.297992, -3.329,   33.07};
+      -0.05046,  -0.1539,  -0.6141, -2.97119, -39.9898, 0.283555, -0.184088, -0.191929, 82.57,
+      -0.471457, 0.469816, 166.1,   0.04631,  -4.08551, 7.94861,  0.994521,  -3.525,    -4.129,
+      -13.972,   0.675232, -2.168,  3.01879,  0.297992, -3.329,   33.07};
   m.values = values;
   return m;
 }
@@ -139,8 +153,8 @@ Model model_from_json(const nlohmann::json& json_document, const std::string& or
   const JsonReader params = document.at("parameters").object();
   for (const auto& [key, value] : params.members())
     if (index_of(key) < 0)
-      params.fail(": unknown parameter '" + shorten_for_message(key) + "' (known: " +
-                  known_names() + ")");
+      params.fail(": unknown parameter '" + shorten_for_message(key) +
+                  "' (known: " + known_names() + ")");
   for (auto name : parameter_names) {
     const JsonReader entry = params.at(std::string(name));
     JsonReader number = entry;

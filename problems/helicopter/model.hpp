@@ -21,8 +21,8 @@ enum Input : int { col = 0, lat, lon, ped, input_count };
 
 // Parameter names in the order of the table in DEFINITION.md section 1 (and of `values`).
 inline constexpr std::array<std::string_view, 25> parameter_names = {
-    "X_u",  "Y_v",  "Z_w",   "Z_a",   "Z_b",   "Z_r",   "M_u",   "M_v",  "M_a",
-    "L_u",  "L_v",  "L_b",   "tau",   "A_b",   "B_a",   "N_v",   "N_p",  "N_r",
+    "X_u",   "Y_v",   "Z_w",   "Z_a",   "Z_b",   "Z_r",   "M_u",  "M_v", "M_a",
+    "L_u",   "L_v",   "L_b",   "tau",   "A_b",   "B_a",   "N_v",  "N_p", "N_r",
     "Z_col", "A_lat", "A_lon", "B_lat", "B_lon", "N_col", "N_ped"};
 
 struct Model {

@@ -1,11 +1,10 @@
-#include "optbench/problems/helicopter/noise_objective.hpp"
+#include "noise_objective.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
-
 
 namespace optbench::heli {
 
@@ -14,11 +13,9 @@ constexpr double deg = M_PI / 180.0;
 constexpr double inf = std::numeric_limits<double>::infinity();
 // Closed-loop states the controller reads as measurements, in the order of
 // the noise channels: p (N E D), v (u v w), phi, theta, psi.
-constexpr std::array<int, 9> measured_state = {position_offset,     position_offset + 1,
-                                               position_offset + 2, State::u,
-                                               State::v,            State::w,
-                                               State::phi,          State::theta,
-                                               State::psi};
+constexpr std::array<int, 9> measured_state = {
+    position_offset, position_offset + 1, position_offset + 2, State::u,  State::v,
+    State::w,        State::phi,          State::theta,        State::psi};
 }  // namespace
 
 control::Matrix noise_input_matrix(const Model& model, const Design& design) {
@@ -28,7 +25,8 @@ control::Matrix noise_input_matrix(const Model& model, const Design& design) {
   a_open.block(position_offset, State::u, 3, 3).setIdentity();
   const control::Matrix controller_part = design.A_closed - a_open;
   control::Matrix b_n(closed_loop_states, 9);
-  for (int j = 0; j < 9; ++j) b_n.col(j) = controller_part.col(measured_state[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < 9; ++j)
+    b_n.col(j) = controller_part.col(measured_state[static_cast<std::size_t>(j)]);
   return b_n;
 }
 
@@ -65,8 +63,8 @@ double noise_h2(const Model& model, const Design& design, const NoiseLevels& noi
     if (term.norm() <= 1e-14 * p.norm()) break;
     a_k = a_k * a_k;
   }
-  const double h2sq = (c_z * p * c_z.transpose()).trace() +
-                      (d_z * w.asDiagonal() * d_z.transpose()).trace();
+  const double h2sq =
+      (c_z * p * c_z.transpose()).trace() + (d_z * w.asDiagonal() * d_z.transpose()).trace();
   return std::isfinite(h2sq) && h2sq >= 0 ? std::sqrt(h2sq) : inf;
 }
 
@@ -113,7 +111,8 @@ double heading_turn_error_deg(const Design& design, const HeadingTurn& turn) {
   const M20 phi = sys.Phi;
   const V20 gamma = sys.Gamma.col(0);
   const double angle = turn.angle_deg * deg, rate = turn.rate_deg_s * deg;
-  const auto steps = static_cast<int>(std::ceil((turn.angle_deg / turn.rate_deg_s + turn.hold_s) / turn.dt));
+  const auto steps =
+      static_cast<int>(std::ceil((turn.angle_deg / turn.rate_deg_s + turn.hold_s) / turn.dt));
   V20 x = V20::Zero();
   double worst = 0.0;
   for (int k = 0; k <= steps; ++k) {

@@ -49,8 +49,8 @@
 //   relative-shortfall penalty.
 #include <vector>
 
-#include "optbench/control/margins.hpp"
-#include "optbench/problems/helicopter/design.hpp"
+#include "../../control/margins.hpp"
+#include "design.hpp"
 
 namespace optbench::heli {
 
@@ -73,13 +73,13 @@ struct HeadingTurn {
 };
 
 struct RobustObjectiveOptions {
-  double noise_weight = 0.0;          // f + noise_weight * H2 (0: off)
-  double min_gain_margin_db = 0.0;    // 0: off
-  double min_phase_margin_deg = 0.0;  // 0: off
-  double min_disk_margin_db = 0.0;    // balanced disk gain margin, dB; 0: off
-  double max_heading_error_deg = 0.0; // heading-turn requirement; 0: off
-  double margin_penalty = 100.0;      // per unit of relative shortfall
-  int margin_points = 60;             // log-frequency grid 1e-2..1e3 rad/s (+ mode frequencies)
+  double noise_weight = 0.0;           // f + noise_weight * H2 (0: off)
+  double min_gain_margin_db = 0.0;     // 0: off
+  double min_phase_margin_deg = 0.0;   // 0: off
+  double min_disk_margin_db = 0.0;     // balanced disk gain margin, dB; 0: off
+  double max_heading_error_deg = 0.0;  // heading-turn requirement; 0: off
+  double margin_penalty = 100.0;       // per unit of relative shortfall
+  int margin_points = 60;              // log-frequency grid 1e-2..1e3 rad/s (+ mode frequencies)
   NoiseLevels noise{};
   HeadingTurn turn{};
   [[nodiscard]] bool margins_active() const {
@@ -97,11 +97,11 @@ control::Matrix noise_input_matrix(const Model& model, const Design& design);
 double noise_h2(const Model& model, const Design& design, const NoiseLevels& noise = {});
 
 struct PlantInputMargins {
-  double gain_margin_db = 0;    // smallest over the 4 inputs, both directions
-  double phase_margin_deg = 0;  // smallest over the 4 inputs
-  double disk_alpha = 0;        // smallest balanced disk margin over the 4 inputs
-  double disk_gain_margin_db = 0;   // its disk gain margin, +-dB
-  double disk_phase_margin_deg = 0; // its disk phase margin, +-deg
+  double gain_margin_db = 0;         // smallest over the 4 inputs, both directions
+  double phase_margin_deg = 0;       // smallest over the 4 inputs
+  double disk_alpha = 0;             // smallest balanced disk margin over the 4 inputs
+  double disk_gain_margin_db = 0;    // its disk gain margin, +-dB
+  double disk_phase_margin_deg = 0;  // its disk phase margin, +-deg
 };
 // Loop-at-a-time margins of each plant input col, lat, lon, ped (the
 // 20-state state-feedback loop), on `points` log-spaced frequencies in

@@ -1,6 +1,6 @@
-#include "optbench/problems/helicopter/problem.hpp"
+#include "problem.hpp"
 
-#include "optbench/problems/helicopter/controller_export.hpp"
+#include "controller_export.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/problems/helicopter/noise_objective.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/registry.hpp"
+#include "design.hpp"
+#include "noise_objective.hpp"
 
 namespace optbench::heli {
 

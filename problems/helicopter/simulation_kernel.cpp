@@ -9,18 +9,18 @@
 // block start states [Phi^{bs} e0]_s (20 x 3*2000/b). The effort is a
 // quadratic form per block: sum_j |d + C_d Phi^j s|^2 =
 //   b |d|^2 + 2 d' (sum_j C_d Phi^j) s + s' (sum_j Phi^j' C_d' C_d Phi^j) s.
-#include "optbench/problems/helicopter/simulation_kernel.hpp"
+#include "simulation_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <immintrin.h>
+#include <Eigen/Dense>
 
-#include "optbench/control/kernels.hpp"
-#include "optbench/control/small_gemm.hpp"
+#include "../../control/kernels.hpp"
+#include "../../control/small_gemm.hpp"
 
 namespace optbench::heli {
 
@@ -132,9 +132,9 @@ __attribute__((target("avx2,fma"))) double itae_sum_avx2(const double* m, const 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 __attribute__((target("avx512f"))) double itae_sum_avx512(const double* m, const double* starts,
-                                                           const double* offsets,
-                                                           const double* samples_in_block,
-                                                           int blocks) {
+                                                          const double* offsets,
+                                                          const double* samples_in_block,
+                                                          int blocks) {
   constexpr int vectors = 3 * b / 8;
   static_assert((3 * b) % 8 == 0 && vectors <= 24, "rows in whole zmm registers");
   double total = 0.0;
@@ -157,8 +157,8 @@ __attribute__((target("avx512f"))) double itae_sum_avx512(const double* m, const
         weighted = _mm512_fmadd_pd(_mm512_loadu_pd(samples_in_block + 8 * v), err, weighted);
       }
     }
-    total += static_cast<double>(s) * b * _mm512_reduce_add_pd(plain) +
-             _mm512_reduce_add_pd(weighted);
+    total +=
+        static_cast<double>(s) * b * _mm512_reduce_add_pd(plain) + _mm512_reduce_add_pd(weighted);
   }
   return total;
 }
@@ -184,8 +184,7 @@ template <class Dst, class Lhs, class Rhs>
 inline void multiply(Dst&& dst, const Lhs& lhs, const Rhs& rhs) {
   const bool done = control::kernels::small_gemm(
       static_cast<int>(lhs.rows()), static_cast<int>(lhs.cols()), static_cast<int>(rhs.cols()),
-      lhs.data(), lhs.outerStride(), rhs.data(), rhs.outerStride(), dst.data(),
-      dst.outerStride());
+      lhs.data(), lhs.outerStride(), rhs.data(), rhs.outerStride(), dst.data(), dst.outerStride());
   if constexpr (!control::kernels::small_gemm_inline) {
     if (!done) dst.noalias() = lhs * rhs;
   }
@@ -306,8 +305,8 @@ bool structured_steady_states(const M20& a, M20x3& x_ss) {
   residual.noalias() = a.lazyProduct(x_ss);
   for (int i = 0; i < 3; ++i) residual(integrator_row + i, i) -= 1.0;
   const double a_norm = a.cwiseAbs().rowwise().sum().maxCoeff();
-  const double bound = 64.0 * std::numeric_limits<double>::epsilon() * a_norm *
-                       x_ss.cwiseAbs().maxCoeff();
+  const double bound =
+      64.0 * std::numeric_limits<double>::epsilon() * a_norm * x_ss.cwiseAbs().maxCoeff();
   return residual.cwiseAbs().maxCoeff() <= bound;
 }
 
@@ -366,7 +365,7 @@ double effort_sum(const InputRows& inputs, const Eigen::Matrix<double, 4, 3>& d,
   // AVX-512 (half the multiply-adds of a general product; Eigen's product
   // was 7 % of a stable evaluation in SSE2 and 5 % in AVX-512 builds).
   if (!control::kernels::gram_with(control::kernels::processor_kernels(), 4 * b, n, inputs.data(),
-                                  4 * b, input_gram.data(), n))
+                                   4 * b, input_gram.data(), n))
     input_gram.noalias() = inputs.transpose() * inputs;
   Eigen::Matrix<double, 4, n> input_sum = inputs.topRows<4>();
   for (int j = 1; j < b; ++j) input_sum += inputs.middleRows<4>(4 * j);
@@ -409,7 +408,8 @@ StepCosts step_costs(const M20& a_closed, const M4x20& c_input, double dt, int s
                      std::optional<double> stability_margin, bool report_max_real) {
   const int blocks = samples / b;
   if (samples % b != 0 || blocks > max_blocks || blocks < 1)
-    throw std::invalid_argument("step_costs: samples must be a multiple of step_block, at most 2000");
+    throw std::invalid_argument(
+        "step_costs: samples must be a multiple of step_block, at most 2000");
   TransitionPowers powers;
   transition_powers(a_closed, dt, powers);
   StepCosts out;

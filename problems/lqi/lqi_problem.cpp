@@ -1,4 +1,4 @@
-#include "optbench/problems/lqi/lqi_problem.hpp"
+#include "lqi_problem.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/control/controller_json.hpp"
-#include "optbench/control/kernels.hpp"
+#include "../../control/controller_json.hpp"
+#include "../../control/kernels.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/parameters.hpp"
 
 namespace optbench::lqi {
 
@@ -192,7 +192,7 @@ LqiFitness LqiEvaluator::evaluate(const LqiDesign& d) const {
     // input_offset + (transient part), so the offset is input_offset - u_ss.
     const bool on_input = pl.effort_on == EffortOn::input;
     const Matrix u_ss = on_input ? Matrix() : steady_inputs(pl, plant_steady_inputs_, d);
-    Matrix start(na, experiments);                // Phi^{bL} e0, per experiment
+    Matrix start(na, experiments);  // Phi^{bL} e0, per experiment
     Matrix error_offset(p, experiments), input_offset(m, experiments);
     for (int e = 0; e < experiments; ++e) {
       const Vector r = reference_of(pl, e);
@@ -247,8 +247,7 @@ LqiFitness LqiEvaluator::evaluate(const LqiDesign& d) const {
 LqiStepResponse simulate_step(const LqiPlant& plant, const LqiDesign& design, int experiment) {
   if (!design.ok) throw NumericalError("simulate_step: the design failed (" + design.failure + ")");
   if (experiment < 0 || experiment >= static_cast<int>(plant.steps.size()))
-    throw ConfigError("simulate_step: experiment " + std::to_string(experiment) +
-                      " out of range");
+    throw ConfigError("simulate_step: experiment " + std::to_string(experiment) + " out of range");
   const int na = plant.n() + plant.p(), samples = plant.samples;
   const auto zoh = control::c2d_zoh(design.A_closed, design.B_closed, plant.sample_time);
   LqiStepResponse out;
@@ -268,9 +267,10 @@ LqiFitness fitness_by_simulation(const LqiPlant& plant, const LqiDesign& design)
   out.stable = design.stable;
   out.max_real_eig = design.max_real_eig;
   const double dt = plant.sample_time;
-  const Matrix u_ss = plant.effort_on == EffortOn::input
-                         ? Matrix(Matrix::Zero(plant.m(), static_cast<Eigen::Index>(plant.steps.size())))
-                         : steady_inputs(plant, plant_steady_inputs(plant), design);
+  const Matrix u_ss =
+      plant.effort_on == EffortOn::input
+          ? Matrix(Matrix::Zero(plant.m(), static_cast<Eigen::Index>(plant.steps.size())))
+          : steady_inputs(plant, plant_steady_inputs(plant), design);
   for (int e = 0; e < static_cast<int>(plant.steps.size()); ++e) {
     const auto s = simulate_step(plant, design, e);
     for (int k = 1; k <= plant.samples; ++k) {
@@ -328,7 +328,8 @@ nlohmann::json LqiProblem::describe(const VectorRef& z) const {
   // The controller block of `optbench evaluate --export` (the helicopter's
   // optbench-controller/1 schema: named matrices, weights, dt, margins).
   const auto& named = control::named_matrix;
-  std::vector<std::string> tracked, references, outputs, states(plant.states.begin(), plant.states.end());
+  std::vector<std::string> tracked, references, outputs,
+      states(plant.states.begin(), plant.states.end());
   std::vector<std::string> integrators(plant.augmented_states.begin() + plant.n(),
                                        plant.augmented_states.end());
   for (int t : plant.tracked) {
@@ -352,8 +353,14 @@ nlohmann::json LqiProblem::describe(const VectorRef& z) const {
       {"structure",
        "LQI u = -K_x x - K_i x_i, x_i' = y_t - r; closed loop xa' = A_cl xa + B_cl r, "
        "[y_t; u] = C_cl xa (continuous), xa[k+1] = Phi xa[k] + Gamma r (ZOH, dt)"},
-      {"weights", {{"z", zs}, {"n", ns}, {"f", f.f}, {"itae", f.itae}, {"effort", f.effort},
-                   {"l1", plant.itae_weight}, {"l2", plant.effort_weight}}},
+      {"weights",
+       {{"z", zs},
+        {"n", ns},
+        {"f", f.f},
+        {"itae", f.itae},
+        {"effort", f.effort},
+        {"l1", plant.itae_weight},
+        {"l2", plant.effort_weight}}},
       {"dt", plant.sample_time},
       {"matrices",
        {{"K", named(d.K, plant.inputs, plant.augmented_states)},
@@ -368,8 +375,8 @@ nlohmann::json LqiProblem::describe(const VectorRef& z) const {
         {"B_plant", named(plant.B, states, plant.inputs)},
         {"B_u", named(d.B_aug, plant.augmented_states, plant.inputs)},
         {"K_i_matlab", named(-d.K_i, plant.inputs, integrators)},
-        {"K_matlab", named(control::matlab_integrator_sign(d.K, plant.n(), plant.p()),
-                           plant.inputs, plant.augmented_states)}}},
+        {"K_matlab", named(control::matlab_integrator_sign(d.K, plant.n(), plant.p()), plant.inputs,
+                           plant.augmented_states)}}},
       {"conventions", control::controller_conventions()}};
   // Loop-at-a-time margins at the plant inputs (control/margins.hpp): the
   // loop signal u = C_input xa enters the augmented plant through B_aug.
@@ -386,9 +393,9 @@ nlohmann::json LqiProblem::describe(const VectorRef& z) const {
       const int t = plant.steps[static_cast<std::size_t>(e)].tracked;
       const Vector y_ss = d.C_tracked * lu.solve(-(d.B_closed * s.reference));
       const Vector y = s.tracked.row(t).transpose();
-      steps.push_back(control::step_info_json(
-          control::step_info(y, plant.sample_time, y_ss(t)),
-          references[static_cast<std::size_t>(t)], tracked[static_cast<std::size_t>(t)]));
+      steps.push_back(control::step_info_json(control::step_info(y, plant.sample_time, y_ss(t)),
+                                              references[static_cast<std::size_t>(t)],
+                                              tracked[static_cast<std::size_t>(t)]));
     }
     out["controller"]["step_info"] = steps;
   }
@@ -407,7 +414,8 @@ RegistryEntry<Problem> lqi_registry_entry() {
       "LQI weight tuning of a linear plant from a file: ITAE + effort of step experiments "
       "(the helicopter spec's fitness for one LQI loop)",
       {ParameterSpec::file(
-           "plant", "", "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)"),
+           "plant", "",
+           "plant file (optbench-lqi-plant/1 JSON, e.g. models/plants/dc-motor-position.json)"),
        ParameterSpec::text("effort_on", "",
                            "what the effort term charges, overriding the file's fitness.effort_on: "
                            "\"deviation\" (u - u_ss, the default) or \"input\" (u'u)")},
@@ -417,7 +425,8 @@ RegistryEntry<Problem> lqi_registry_entry() {
           throw ConfigError("lqi-tuning: option 'plant' (a plant file) is required");
         LqiPlant plant = load_plant_file(path);
         const std::string& on = params.text("effort_on");
-        if (!on.empty()) plant.effort_on = effort_on_from_text("lqi-tuning: option 'effort_on'", on);
+        if (!on.empty())
+          plant.effort_on = effort_on_from_text("lqi-tuning: option 'effort_on'", on);
         return std::make_unique<LqiProblem>(std::move(plant));
       });
 }

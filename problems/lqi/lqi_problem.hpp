@@ -36,11 +36,11 @@
 
 #include <Eigen/Core>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
-#include "optbench/core/types.hpp"
-#include "optbench/control/control.hpp"
-#include "optbench/problems/lqi/plant.hpp"
+#include "../../control/control.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/registry.hpp"
+#include "../../core/types.hpp"
+#include "plant.hpp"
 
 namespace optbench::lqi {
 
@@ -58,12 +58,12 @@ LqiWeights weights_from_exponents(const LqiPlant& plant, const VectorRef& z);
 
 struct LqiDesign {
   bool ok = false;
-  std::string failure;          // why, when !ok
+  std::string failure;           // why, when !ok
   control::Matrix A_aug, B_aug;  // (n+p)x(n+p), (n+p)x m
   LqiWeights weights;
-  control::Matrix P;             // Riccati solution
+  control::Matrix P;  // Riccati solution
   double riccati_residual = 0.0;
-  control::Matrix K, K_x, K_i;   // m x (n+p) = [K_x (m x n) K_i (m x p)]
+  control::Matrix K, K_x, K_i;  // m x (n+p) = [K_x (m x n) K_i (m x p)]
   // Closed loop on [x; x_i], input r (p): A_closed xa + B_closed r;
   // tracked outputs y_t = C_tracked xa, plant inputs u = C_input xa.
   control::Matrix A_closed, B_closed, C_tracked, C_input;
@@ -94,8 +94,7 @@ std::optional<control::Matrix> plant_steady_inputs(const LqiPlant& plant);
 // u_ss per experiment for design d: `from_plant` if given, else the closed
 // loop's C_input x_ss.
 control::Matrix steady_inputs(const LqiPlant& plant,
-                              const std::optional<control::Matrix>& from_plant,
-                              const LqiDesign& d);
+                              const std::optional<control::Matrix>& from_plant, const LqiDesign& d);
 
 // Fast fitness: outputs of all experiments by blocks of samples (README.md).
 // Thread-safe; the plant is copied.
@@ -114,10 +113,10 @@ class LqiEvaluator {
 // Reference simulation, sample by sample (x_{k+1} = Phi x_k + Gamma r from
 // the ZOH of [A_closed B_closed]), t_k = k dt, k = 0..N: for tests and figures.
 struct LqiStepResponse {
-  control::Vector time;     // N + 1
-  control::Matrix states;   // (n+p) x (N+1)
-  control::Matrix tracked;  // p x (N+1)
-  control::Matrix inputs;   // m x (N+1)
+  control::Vector time;       // N + 1
+  control::Matrix states;     // (n+p) x (N+1)
+  control::Matrix tracked;    // p x (N+1)
+  control::Matrix inputs;     // m x (N+1)
   control::Vector reference;  // p
 };
 LqiStepResponse simulate_step(const LqiPlant& plant, const LqiDesign& design, int experiment);

@@ -1,4 +1,4 @@
-#include "optbench/problems/lqi/plant.hpp"
+#include "plant.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/json_input.hpp"
-#include "optbench/core/json_reader.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/json_input.hpp"
+#include "../../core/json_reader.hpp"
 
 namespace optbench::lqi {
 
@@ -169,8 +169,7 @@ LqiPlant plant_from_json(const json& json_document, const std::string& origin) {
         b->fail(": expected [lower, upper] exponents, got " + b->shown());
       group.lower = (*b)[0].finite_number();
       group.upper = (*b)[1].finite_number();
-      if (!(group.lower < group.upper))
-        b->fail(": lower must be below upper, got " + b->shown());
+      if (!(group.lower < group.upper)) b->fail(": lower must be below upper, got " + b->shown());
       if (group.lower < -300.0 || group.upper > 300.0)
         b->fail(": exponents must lie in [-300, 300], got " + b->shown());
     }
@@ -226,7 +225,8 @@ LqiPlant plant_from_json(const json& json_document, const std::string& origin) {
   plant.samples = static_cast<int>(whole);
 
   if (const auto fitness = document.find("fitness")) {
-    if (!fitness->value().is_object()) fitness->fail(": expected an object, got " + fitness->shown());
+    if (!fitness->value().is_object())
+      fitness->fail(": expected an object, got " + fitness->shown());
     fitness->only_keys({"itae", "effort", "effort_on"});
     if (const auto on = fitness->find("effort_on")) {
       if (!on->value().is_string() || (on->value() != "deviation" && on->value() != "input"))
@@ -278,12 +278,14 @@ json plant_to_json(const LqiPlant& plant) {
   json fixed_states = json::object(), fixed_inputs = json::object();
   for (Eigen::Index s = 0; s < plant.fixed_state_weights.size(); ++s)
     if (plant.fixed_state_weights(s) != 0.0)
-      fixed_states[plant.augmented_states[static_cast<std::size_t>(s)]] = plant.fixed_state_weights(s);
+      fixed_states[plant.augmented_states[static_cast<std::size_t>(s)]] =
+          plant.fixed_state_weights(s);
   for (Eigen::Index u = 0; u < plant.fixed_input_weights.size(); ++u) {
     bool grouped = false;
     for (const auto& g : plant.groups)
       for (int i : g.inputs) grouped = grouped || i == u;
-    if (!grouped) fixed_inputs[plant.inputs[static_cast<std::size_t>(u)]] = plant.fixed_input_weights(u);
+    if (!grouped)
+      fixed_inputs[plant.inputs[static_cast<std::size_t>(u)]] = plant.fixed_input_weights(u);
   }
   json steps = json::array();
   for (const auto& s : plant.steps)
@@ -315,7 +317,8 @@ json plant_to_json(const LqiPlant& plant) {
 EffortOn effort_on_from_text(const std::string& field, const std::string& text) {
   if (text == "deviation") return EffortOn::deviation;
   if (text == "input") return EffortOn::input;
-  throw ConfigError(field + " = '" + shorten_for_message(text, 200) + "': must be \"deviation\" or \"input\"");
+  throw ConfigError(field + " = '" + shorten_for_message(text, 200) +
+                    "': must be \"deviation\" or \"input\"");
 }
 
 const char* to_string(EffortOn e) { return e == EffortOn::input ? "input" : "deviation"; }

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/control/control.hpp"
+#include "../../control/control.hpp"
 
 namespace optbench::lqi {
 

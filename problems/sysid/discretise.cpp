@@ -1,7 +1,7 @@
-#include "optbench/problems/sysid/discretise.hpp"
+#include "discretise.hpp"
 
-#include "optbench/control/control.hpp"
-#include "optbench/core/errors.hpp"
+#include "../../control/control.hpp"
+#include "../../core/errors.hpp"
 
 namespace optbench::sysid {
 

@@ -1,4 +1,4 @@
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "flight_record.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,8 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/file_io.hpp"
 
 namespace optbench::sysid {
 

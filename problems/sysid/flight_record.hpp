@@ -26,10 +26,10 @@ inline constexpr std::array<std::string_view, 9> measured_columns = {
     "u", "v", "w", "phi", "theta", "psi", "p", "q", "r"};
 
 struct FlightRecord {
-  std::string origin;       // file name (or a description), for messages
-  Eigen::VectorXd time;     // N samples
-  Eigen::MatrixXd inputs;   // N x 4, input_columns order
-  Eigen::MatrixXd outputs;  // N x 9, measured_columns order
+  std::string origin;                 // file name (or a description), for messages
+  Eigen::VectorXd time;               // N samples
+  Eigen::MatrixXd inputs;             // N x 4, input_columns order
+  Eigen::MatrixXd outputs;            // N x 9, measured_columns order
   std::vector<std::string> comments;  // '#' lines, without the '#'
 
   [[nodiscard]] Eigen::Index samples() const { return time.size(); }

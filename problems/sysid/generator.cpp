@@ -1,4 +1,4 @@
-#include "optbench/problems/sysid/generator.hpp"
+#include "generator.hpp"
 
 #include <cmath>
 #include <complex>
@@ -8,17 +8,17 @@
 
 #include <Eigen/Cholesky>
 
-#include "optbench/control/control.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/sysid/discretise.hpp"
+#include "../../control/control.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/rng.hpp"
+#include "discretise.hpp"
 
 namespace optbench::sysid {
 
 namespace {
 
-using heli::state_count;
 using heli::input_count;
+using heli::state_count;
 
 // Measured channel -> plant state.
 constexpr int state_of_measured[9] = {heli::u,   heli::v, heli::w, heli::phi, heli::theta,
@@ -72,7 +72,8 @@ void check_options(const GeneratorOptions& o) {
     throw ConfigError(s.str());
   };
   if (o.records < 1 || o.records > 20) bad("records", o.records, "must be in 1..20");
-  if (!(o.duration >= 10.0 && o.duration <= 3600.0)) bad("duration", o.duration, "must be in [10, 3600] s");
+  if (!(o.duration >= 10.0 && o.duration <= 3600.0))
+    bad("duration", o.duration, "must be in [10, 3600] s");
   if (!(o.rate >= 10.0 && o.rate <= 1000.0)) bad("rate", o.rate, "must be in [10, 1000] Hz");
   if (!(o.noise >= 0.0 && o.noise <= 100.0)) bad("noise", o.noise, "must be in [0, 100]");
   if (!(o.vibration_hz > 0.0 && o.vibration_hz <= 1000.0))
@@ -88,8 +89,8 @@ void check_options(const GeneratorOptions& o) {
 // and rates a few tens of deg/s — a hover identification flight, not
 // aerobatics (Mettler et al. 2002 report similar sweep excursions).
 constexpr double excitation_amplitude[4] = {0.2, 0.15, 0.15, 0.1};
-constexpr double remnant_fraction = 0.15;  // remnant sigma / excitation amplitude
-constexpr double remnant_time_constant = 0.5;  // s
+constexpr double remnant_fraction = 0.15;         // remnant sigma / excitation amplitude
+constexpr double remnant_time_constant = 0.5;     // s
 constexpr double sweep_f0 = 0.2, sweep_f1 = 3.0;  // Hz
 
 }  // namespace
@@ -105,7 +106,7 @@ const std::array<double, 9>& sensor_noise_sigma() {
 const std::array<double, 9>& vibration_amplitude() {
   // Vibration shows mostly in the rate gyros (1 deg/s), less in the
   // estimated angles (0.05 deg) and velocities (0.01 m/s).
-  static const std::array<double, 9> amplitude = {0.01,   0.01,   0.01,   0.00087, 0.00087,
+  static const std::array<double, 9> amplitude = {0.01,    0.01,   0.01,   0.00087, 0.00087,
                                                   0.00087, 0.0175, 0.0175, 0.0175};
   return amplitude;
 }
@@ -173,11 +174,12 @@ std::vector<FlightRecord> generate_flight_records(const heli::Model& model,
       const double t = static_cast<double>(k) * h;
       Eigen::VectorXd measured(9);
       for (int i = 0; i < 9; ++i)
-        measured(i) = x(state_of_measured[i]) +
-                      options.noise * (sigma[static_cast<std::size_t>(i)] * rng.normal() +
-                                       vib[static_cast<std::size_t>(i)] *
-                                           std::sin(2.0 * std::numbers::pi * options.vibration_hz * t +
-                                                    vib_phase[i]));
+        measured(i) =
+            x(state_of_measured[i]) +
+            options.noise *
+                (sigma[static_cast<std::size_t>(i)] * rng.normal() +
+                 vib[static_cast<std::size_t>(i)] *
+                     std::sin(2.0 * std::numbers::pi * options.vibration_hz * t + vib_phase[i]));
       seen.push_back(measured);
       Eigen::VectorXd acted_on = Eigen::VectorXd::Zero(9);
       if (static_cast<int>(seen.size()) > delay) {
@@ -186,9 +188,9 @@ std::vector<FlightRecord> generate_flight_records(const heli::Model& model,
       }
       Eigen::VectorXd command = -k_meas * acted_on;
       for (int c = 0; c < 4; ++c) {
-        remnant(c) = remnant_decay * remnant(c) +
-                     std::sqrt(1.0 - remnant_decay * remnant_decay) * remnant_fraction *
-                         amplitude[c] * rng.normal();
+        remnant(c) = remnant_decay * remnant(c) + std::sqrt(1.0 - remnant_decay * remnant_decay) *
+                                                      remnant_fraction * amplitude[c] *
+                                                      rng.normal();
         command(c) += remnant(c);
       }
       const double since = t - quiet;
@@ -199,14 +201,15 @@ std::vector<FlightRecord> generate_flight_records(const heli::Model& model,
         const double sweep_length = 0.7 * slot;
         if (local < sweep_length) {
           // Linear chirp: phase = 2 pi (f0 t + (f1 - f0) t^2 / (2 T)).
-          const double phase = 2.0 * std::numbers::pi *
-                               (sweep_f0 * local + (sweep_f1 - sweep_f0) * local * local /
-                                                       (2.0 * sweep_length));
+          const double phase =
+              2.0 * std::numbers::pi *
+              (sweep_f0 * local + (sweep_f1 - sweep_f0) * local * local / (2.0 * sweep_length));
           command(channel) += amplitude[channel] * std::sin(phase);
         } else {
           const double into = local - sweep_length - 1.0;
           const double w = doublet_width[channel];
-          if (into >= 0.0 && into < w) command(channel) += sign[channel] * amplitude[channel];
+          if (into >= 0.0 && into < w)
+            command(channel) += sign[channel] * amplitude[channel];
           else if (into >= w && into < 2.0 * w)
             command(channel) -= sign[channel] * amplitude[channel];
         }
@@ -219,10 +222,10 @@ std::vector<FlightRecord> generate_flight_records(const heli::Model& model,
         throw NumericalError("sysid generate: simulation diverged in " + record.origin);
     }
     std::ostringstream note;
-    note << "generated by optbench sysid generate: model '" << model.name << "', record "
-         << rec + 1 << " of " << options.records << ", seed " << options.seed << ", noise "
-         << options.noise << ", vibration " << options.vibration_hz << " Hz, pilot delay "
-         << options.pilot_delay << " s, excitation " << options.excitation;
+    note << "generated by optbench sysid generate: model '" << model.name << "', record " << rec + 1
+         << " of " << options.records << ", seed " << options.seed << ", noise " << options.noise
+         << ", vibration " << options.vibration_hz << " Hz, pilot delay " << options.pilot_delay
+         << " s, excitation " << options.excitation;
     record.comments.push_back(note.str());
     std::ostringstream order_note;
     order_note << "excitation order (sweep 0.2-3 Hz then doublet per channel):";

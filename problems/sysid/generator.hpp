@@ -17,15 +17,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "../helicopter/model.hpp"
+#include "flight_record.hpp"
 
 namespace optbench::sysid {
 
 struct GeneratorOptions {
-  int records = 4;             // 1..20
-  double duration = 60.0;      // s per record, >= 10
-  double rate = 50.0;          // Hz (paper: 50)
+  int records = 4;         // 1..20
+  double duration = 60.0;  // s per record, >= 10
+  double rate = 50.0;      // Hz (paper: 50)
   std::uint64_t seed = 1;
   double noise = 1.0;          // multiplies every sensor noise and vibration level, >= 0
   double vibration_hz = 14.2;  // Yamaha R-50 main rotor, 850 rpm (Mettler et al. 2002)

@@ -1,12 +1,12 @@
-#include "optbench/problems/sysid/identification.hpp"
+#include "identification.hpp"
 
 #include <cmath>
 #include <limits>
 #include <memory>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/sysid/sysid_problem.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/rng.hpp"
+#include "sysid_problem.hpp"
 
 namespace optbench::sysid {
 
@@ -39,7 +39,9 @@ IdentifyReport identify(const std::vector<FlightRecord>& records, const Identify
       LeastSquares ls;
       ls.residual_count = c.residual_count();
       ls.bounds = submodel_bounds(s);
-      ls.residuals = [&c](const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out) { c.residuals(x, out); };
+      ls.residuals = [&c](const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out) {
+        c.residuals(x, out);
+      };
       return ls;
     };
     // A global search rarely lands in the refine cost's basin to LM
@@ -76,7 +78,7 @@ std::vector<RecordValidation> validate(const heli::Model& model,
   // at once, and the figure trace is kept for the first record only.
   struct Channel {
     const char* name;
-    int measured;  // column of FlightRecord::outputs
+    int measured;   // column of FlightRecord::outputs
     int simulated;  // column of the sub-model's prediction
   };
   struct Stage {

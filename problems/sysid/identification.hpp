@@ -3,19 +3,19 @@
 // runs it: for each sub-model in turn (attitude first, since the other two
 // use its flapping states), a global search on one cost, then a
 // Levenberg–Marquardt refinement from the best point (first on the search
-// cost, then on the refine cost if it differs), with standard errors; and validation by simulation on
-// records kept out of the fit.
+// cost, then on the refine cost if it differs), with standard errors; and validation by simulation
+// on records kept out of the fit.
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/sysid/flight_record.hpp"
-#include "optbench/problems/sysid/levenberg_marquardt.hpp"
-#include "optbench/problems/sysid/submodel.hpp"
+#include "../../core/problem.hpp"
+#include "../helicopter/model.hpp"
+#include "flight_record.hpp"
+#include "levenberg_marquardt.hpp"
+#include "submodel.hpp"
 
 namespace optbench::sysid {
 

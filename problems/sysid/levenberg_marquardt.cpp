@@ -1,4 +1,4 @@
-#include "optbench/problems/sysid/levenberg_marquardt.hpp"
+#include "levenberg_marquardt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/core/errors.hpp"
+#include "../../core/errors.hpp"
 
 namespace optbench::sysid {
 
@@ -40,8 +40,14 @@ Eigen::MatrixXd jacobian(Evaluation& eval, const Vector& x, const Eigen::VectorX
     xp(j) = std::min(x(j) + h, b.upper(j));
     xm(j) = std::max(x(j) - h, b.lower(j));
     const double span = xp(j) - xm(j);
-    if (xp(j) != x(j)) eval.cost(xp, plus); else plus = r0;
-    if (xm(j) != x(j)) eval.cost(xm, minus); else minus = r0;
+    if (xp(j) != x(j))
+      eval.cost(xp, plus);
+    else
+      plus = r0;
+    if (xm(j) != x(j))
+      eval.cost(xm, minus);
+    else
+      minus = r0;
     jac.col(j) = (plus - minus) / span;
   }
   return jac;
@@ -101,7 +107,8 @@ LmResult levenberg_marquardt(const LeastSquares& problem, const VectorRef& start
         r = r_trial;
         cost = trial_cost;
         improved = true;
-        if (relative < options.relative_cost_tolerance) out.stop_reason = "cost change below tolerance";
+        if (relative < options.relative_cost_tolerance)
+          out.stop_reason = "cost change below tolerance";
       } else {
         damping *= nu;
         nu *= 2.0;
@@ -128,7 +135,8 @@ LmResult levenberg_marquardt(const LeastSquares& problem, const VectorRef& start
   bool singular = false;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double v = eig.eigenvalues()(i);
-    if (v > largest * 1e-14 && v > 0.0) inverse_values(i) = 1.0 / v;
+    if (v > largest * 1e-14 && v > 0.0)
+      inverse_values(i) = 1.0 / v;
     else {
       inverse_values(i) = 0.0;
       singular = true;
@@ -144,7 +152,8 @@ LmResult levenberg_marquardt(const LeastSquares& problem, const VectorRef& start
           out.standard_errors(i) = std::numeric_limits<double>::infinity();
   }
   for (Eigen::Index i = 0; i < n; ++i)
-    out.at_bound = out.at_bound || x(i) <= problem.bounds.lower(i) || x(i) >= problem.bounds.upper(i);
+    out.at_bound =
+        out.at_bound || x(i) <= problem.bounds.lower(i) || x(i) >= problem.bounds.upper(i);
   return out;
 }
 

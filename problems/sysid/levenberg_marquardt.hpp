@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "optbench/core/types.hpp"
+#include "../../core/types.hpp"
 
 namespace optbench::sysid {
 

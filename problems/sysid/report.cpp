@@ -1,17 +1,19 @@
-#include "optbench/problems/sysid/report.hpp"
+#include "report.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <map>
 #include <sstream>
 
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "flight_record.hpp"
 
 namespace optbench::sysid {
 
 namespace {
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -52,7 +54,8 @@ std::string parameters_not_identified(const std::vector<SubModel>& stages) {
   return out;
 }
 
-std::string identified_model_notes(const std::string& not_identified, const std::string& prior_name) {
+std::string identified_model_notes(const std::string& not_identified,
+                                   const std::string& prior_name) {
   return not_identified.empty()
              ? "all 25 parameters identified"
              : "taken from the prior model '" + prior_name + "', not identified: " + not_identified;
@@ -97,8 +100,9 @@ nlohmann::json validation_report(const std::vector<RecordValidation>& results) {
   }
   nlohmann::json mean = nlohmann::json::object();
   for (const auto& [k, v] : sum) mean[k] = finite_or_null(v / static_cast<double>(results.size()));
-  return {{"fit_definition", "100 (1 - ||y - yhat|| / ||y - mean y||), output-error "
-                             "simulation with the recorded inputs"},
+  return {{"fit_definition",
+           "100 (1 - ||y - yhat|| / ||y - mean y||), output-error "
+           "simulation with the recorded inputs"},
           {"records", per_record},
           {"mean_fit_percent", mean}};
 }

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/sysid/generator.hpp"
-#include "optbench/problems/sysid/identification.hpp"
+#include "../helicopter/model.hpp"
+#include "generator.hpp"
+#include "identification.hpp"
 
 namespace optbench::sysid {
 
@@ -30,7 +30,8 @@ nlohmann::json generate_report(const std::vector<std::string>& record_files,
 // heli::parameter_names order; empty when all are).
 std::string parameters_not_identified(const std::vector<SubModel>& stages);
 // The identified model's notes: where its parameters come from.
-std::string identified_model_notes(const std::string& not_identified, const std::string& prior_name);
+std::string identified_model_notes(const std::string& not_identified,
+                                   const std::string& prior_name);
 
 // identify: per stage, the search and Levenberg-Marquardt costs and each
 // parameter's search value, refined value and standard error (null if not finite).

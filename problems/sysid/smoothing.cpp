@@ -1,8 +1,8 @@
-#include "optbench/problems/sysid/smoothing.hpp"
+#include "smoothing.hpp"
 
 #include <string>
 
-#include "optbench/core/errors.hpp"
+#include "../../core/errors.hpp"
 
 namespace optbench::sysid {
 
@@ -28,8 +28,7 @@ std::vector<double> smooth_five_point_cubic(std::span<const double> y) {
 
 std::vector<double> smooth_five_point_cubic(std::span<const double> y, int passes) {
   if (passes < 0)
-    throw ConfigError("smoothing filter: passes = " + std::to_string(passes) +
-                      " must be >= 0");
+    throw ConfigError("smoothing filter: passes = " + std::to_string(passes) + " must be >= 0");
   if (y.size() < 5)  // checked here too so that passes = 0 rejects short records alike
     throw ConfigError("smoothing filter: record length = " + std::to_string(y.size()) +
                       " is shorter than the 5 points eq. (2) needs");

@@ -1,13 +1,13 @@
-#include "optbench/problems/sysid/submodel.hpp"
+#include "submodel.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Cholesky>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/sysid/discretise.hpp"
-#include "optbench/problems/sysid/smoothing.hpp"
+#include "../../core/errors.hpp"
+#include "discretise.hpp"
+#include "smoothing.hpp"
 
 namespace optbench::sysid {
 
@@ -137,11 +137,11 @@ Cost parse_cost(const std::string& text) {
 }
 
 const std::vector<std::string_view>& submodel_parameters(SubModel s) {
-  static const std::vector<std::string_view> attitude{"M_u", "M_v",  "M_a", "L_u",   "L_v",
-                                                      "L_b", "tau",  "A_b", "B_a",   "A_lat",
+  static const std::vector<std::string_view> attitude{"M_u",   "M_v",   "M_a",  "L_u", "L_v",
+                                                      "L_b",   "tau",   "A_b",  "B_a", "A_lat",
                                                       "A_lon", "B_lat", "B_lon"};
   static const std::vector<std::string_view> velocity{"X_u", "Y_v"};
-  static const std::vector<std::string_view> heave_yaw{"Z_w", "Z_a", "Z_b",   "Z_r",  "Z_col",
+  static const std::vector<std::string_view> heave_yaw{"Z_w", "Z_a", "Z_b", "Z_r",   "Z_col",
                                                        "N_v", "N_p", "N_r", "N_col", "N_ped"};
   switch (s) {
     case SubModel::attitude: return attitude;
@@ -161,12 +161,12 @@ Bounds submodel_bounds(SubModel s) {
     double lo, hi;
   };
   static const Range ranges[] = {
-      {"X_u", -2.0, 0.5},    {"Y_v", -2.0, 0.5},    {"Z_w", -5.0, 0.5},    {"Z_a", -100, 100},
-      {"Z_b", -100, 100},    {"Z_r", -5.0, 5.0},    {"M_u", -2.0, 2.0},    {"M_v", -2.0, 2.0},
-      {"M_a", 0.0, 400.0},   {"L_u", -2.0, 2.0},    {"L_v", -2.0, 2.0},    {"L_b", 0.0, 800.0},
-      {"tau", 0.01, 0.5},    {"A_b", -20.0, 20.0},  {"B_a", -20.0, 20.0},  {"N_v", -5.0, 5.0},
-      {"N_p", -20.0, 20.0},  {"N_r", -20.0, 2.0},   {"Z_col", -60, 60},    {"A_lat", -10, 10},
-      {"A_lon", -10, 10},    {"B_lat", -10, 10},    {"B_lon", -10, 10},    {"N_col", -30, 30},
+      {"X_u", -2.0, 0.5},   {"Y_v", -2.0, 0.5},   {"Z_w", -5.0, 0.5},   {"Z_a", -100, 100},
+      {"Z_b", -100, 100},   {"Z_r", -5.0, 5.0},   {"M_u", -2.0, 2.0},   {"M_v", -2.0, 2.0},
+      {"M_a", 0.0, 400.0},  {"L_u", -2.0, 2.0},   {"L_v", -2.0, 2.0},   {"L_b", 0.0, 800.0},
+      {"tau", 0.01, 0.5},   {"A_b", -20.0, 20.0}, {"B_a", -20.0, 20.0}, {"N_v", -5.0, 5.0},
+      {"N_p", -20.0, 20.0}, {"N_r", -20.0, 2.0},  {"Z_col", -60, 60},   {"A_lat", -10, 10},
+      {"A_lon", -10, 10},   {"B_lat", -10, 10},   {"B_lon", -10, 10},   {"N_col", -30, 30},
       {"N_ped", 0.0, 150.0}};
   const auto& names = submodel_parameters(s);
   Bounds b{Vector(static_cast<Eigen::Index>(names.size())),
@@ -184,7 +184,8 @@ std::vector<std::string_view> submodel_outputs(SubModel s) {
   const Layout& l = layout_of(s);
   std::vector<std::string_view> out;
   for (int st : l.fitted_states)
-    out.push_back(measured_columns[static_cast<std::size_t>(l.measured_of_state[static_cast<std::size_t>(st)])]);
+    out.push_back(measured_columns[static_cast<std::size_t>(
+        l.measured_of_state[static_cast<std::size_t>(st)])]);
   return out;
 }
 
@@ -203,8 +204,8 @@ SubModelCost::SubModelCost(SubModel sub_model, Cost cost, const std::vector<Flig
     p.smoothed.resize(n, measured_count);
     for (int c = 0; c < measured_count; ++c) {
       const Eigen::VectorXd column = r.outputs.col(c);
-      const auto s = smooth_five_point_cubic(std::span<const double>(column.data(), column.size()),
-                                             passes);
+      const auto s =
+          smooth_five_point_cubic(std::span<const double>(column.data(), column.size()), passes);
       p.smoothed.col(c) = Eigen::Map<const Eigen::VectorXd>(s.data(), n);
     }
     p.drive.resize(n, static_cast<Eigen::Index>(l.inputs.size()));
@@ -215,7 +216,8 @@ SubModelCost::SubModelCost(SubModel sub_model, Cost cost, const std::vector<Flig
                     : Eigen::VectorXd(p.smoothed.col(src.channel));
     }
     for (Eigen::Index c = 0; c < fitted; ++c) {
-      const int channel = l.measured_of_state[static_cast<std::size_t>(l.fitted_states[static_cast<std::size_t>(c)])];
+      const int channel = l.measured_of_state[static_cast<std::size_t>(
+          l.fitted_states[static_cast<std::size_t>(c)])];
       const auto y = p.smoothed.col(channel).tail(n - 1);
       sum(c) += y.sum();
       sum_sq(c) += y.squaredNorm();
@@ -265,7 +267,8 @@ const Eigen::MatrixXd& SubModelCost::smoothed_outputs(std::size_t record) const 
 // The sub-model at parameters `model`, discretised for one record's sample
 // step: first-order hold on measured-signal inputs, zero-order hold on the
 // pilot's sticks.
-static DiscreteSystem discretise_sub_model(SubModel sub_model, const heli::Model& model, double step) {
+static DiscreteSystem discretise_sub_model(SubModel sub_model, const heli::Model& model,
+                                           double step) {
   Eigen::MatrixXd a, b;
   build_system(sub_model, model, a, b);
   std::vector<bool> foh;
@@ -410,11 +413,12 @@ void SubModelCost::residuals(const VectorRef& x, Eigen::Ref<Eigen::VectorXd> out
       const Eigen::Index n = p.smoothed.rows();
       for (Eigen::Index k = 1; k < n; ++k)
         for (Eigen::Index c = 0; c < fitted; ++c) {
-          const int channel =
-              l.measured_of_state[static_cast<std::size_t>(l.fitted_states[static_cast<std::size_t>(c)])];
+          const int channel = l.measured_of_state[static_cast<std::size_t>(
+              l.fitted_states[static_cast<std::size_t>(c)])];
           out(offset + (k - 1) * fitted + c) =
-              (lost > 0 && k >= lost) ? output_weight_(c) * diverged_residual
-                                      : output_weight_(c) * (p.smoothed(k, channel) - predicted(k, c));
+              (lost > 0 && k >= lost)
+                  ? output_weight_(c) * diverged_residual
+                  : output_weight_(c) * (p.smoothed(k, channel) - predicted(k, c));
         }
       offset += (n - 1) * fitted;
       continue;
@@ -463,13 +467,15 @@ Eigen::MatrixXd SubModelCost::predict(const VectorRef& x, std::size_t record) co
   }
   Eigen::MatrixXd out(p.smoothed.rows(), fitted);
   for (Eigen::Index c = 0; c < fitted; ++c)
-    out(0, c) = p.smoothed(0, l.measured_of_state[static_cast<std::size_t>(l.fitted_states[static_cast<std::size_t>(c)])]);
+    out(0, c) = p.smoothed(0, l.measured_of_state[static_cast<std::size_t>(
+                                  l.fitted_states[static_cast<std::size_t>(c)])]);
   struct Sink {
     const Layout& l;
     Eigen::MatrixXd& out;
     Eigen::Index fitted;
     void operator()(Eigen::Index k, const Eigen::VectorXd& state) {
-      for (Eigen::Index c = 0; c < fitted; ++c) out(k, c) = state(l.fitted_states[static_cast<std::size_t>(c)]);
+      for (Eigen::Index c = 0; c < fitted; ++c)
+        out(k, c) = state(l.fitted_states[static_cast<std::size_t>(c)]);
     }
     void diverged(Eigen::Index k) {
       out.bottomRows(out.rows() - k).setConstant(std::numeric_limits<double>::quiet_NaN());

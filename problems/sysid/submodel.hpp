@@ -37,9 +37,9 @@
 
 #include <Eigen/Core>
 
-#include "optbench/core/types.hpp"
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "../../core/types.hpp"
+#include "../helicopter/model.hpp"
+#include "flight_record.hpp"
 
 namespace optbench::sysid {
 
@@ -47,7 +47,7 @@ enum class SubModel { attitude, velocity, heave_yaw };
 enum class Cost { output_error, prediction_error };
 
 std::string_view to_string(SubModel s);
-std::string_view to_string(Cost c);  // "oe" / "pem"
+std::string_view to_string(Cost c);                // "oe" / "pem"
 SubModel parse_submodel(const std::string& text);  // ConfigError naming the value
 Cost parse_cost(const std::string& text);
 
@@ -68,8 +68,8 @@ class SubModelCost {
   // applied to the measured outputs (not to the recorded commands).
   // The records are read, not kept: only their smoothed outputs and the
   // sub-model's inputs are (9 + inputs doubles per sample).
-  SubModelCost(SubModel sub_model, Cost cost, const std::vector<FlightRecord>& records,
-               int passes, const heli::Model& fixed);
+  SubModelCost(SubModel sub_model, Cost cost, const std::vector<FlightRecord>& records, int passes,
+               const heli::Model& fixed);
 
   [[nodiscard]] SubModel sub_model() const { return sub_model_; }
   [[nodiscard]] Cost cost_kind() const { return cost_; }

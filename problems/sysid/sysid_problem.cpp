@@ -1,9 +1,9 @@
-#include "optbench/problems/sysid/sysid_problem.hpp"
+#include "sysid_problem.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/parameters.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/parameters.hpp"
 
 namespace optbench::sysid {
 
@@ -31,15 +31,17 @@ std::vector<RegistryEntry<Problem>> sysid_registry_entries() {
     for (auto cost : {Cost::output_error, Cost::prediction_error}) {
       const std::string name =
           "sysid-" + std::string(to_string(sub)) + "-" + std::string(to_string(cost));
-      std::string summary = std::string(cost == Cost::output_error ? "output-error" : "one-step prediction-error") +
-                            " identification of the " + std::string(to_string(sub)) +
-                            " sub-model (Ma, Wu & Ding 2017 sec. 2.2, split after Kim et al.), " +
-                            std::to_string(submodel_parameters(sub).size()) + " parameters";
+      std::string summary =
+          std::string(cost == Cost::output_error ? "output-error" : "one-step prediction-error") +
+          " identification of the " + std::string(to_string(sub)) +
+          " sub-model (Ma, Wu & Ding 2017 sec. 2.2, split after Kim et al.), " +
+          std::to_string(submodel_parameters(sub).size()) + " parameters";
       out.push_back({name, summary, specs, [name, sub, cost, specs](const nlohmann::json& j) {
                        const auto p = Parameters::parse(name, specs, j);
                        if (p.text("records").empty())
-                         throw ConfigError(name + ": records = \"\" (give a directory of flight "
-                                                  "records or a comma-separated list of files)");
+                         throw ConfigError(name +
+                                           ": records = \"\" (give a directory of flight "
+                                           "records or a comma-separated list of files)");
                        const heli::Model fixed = p.text("fixed_model").empty()
                                                      ? heli::mettler_r50()
                                                      : heli::load_model_file(p.text("fixed_model"));

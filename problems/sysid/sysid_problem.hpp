@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/registry.hpp"
-#include "optbench/problems/sysid/submodel.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/registry.hpp"
+#include "submodel.hpp"
 
 namespace optbench::sysid {
 

@@ -18,15 +18,15 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
-#include "optbench/cli/commands.hpp"
-#include "optbench/studies/ma2017/paper_common.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/studies/ma2017/flight/mission.hpp"
+#include "../../cli/commands.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/file_io.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/stats.hpp"
+#include "../../harness/version.hpp"
+#include "flight/mission.hpp"
+#include "paper_common.hpp"
 
 namespace optbench::cli {
 
@@ -70,7 +70,8 @@ void write_steps(const fs::path& dir, const std::map<std::string, Design>& desig
         traces << label << "," << axes[axis] << "," << static_cast<double>(k) * trace.dt;
         for (int c = 0; c < 3; ++c) traces << "," << trace.outputs(k, c);
         traces << "," << trace.outputs(k, heli::flight::output_state + heli::State::psi);
-        for (int c = 0; c < 4; ++c) traces << "," << trace.outputs(k, heli::flight::output_input + c);
+        for (int c = 0; c < 4; ++c)
+          traces << "," << trace.outputs(k, heli::flight::output_input + c);
         traces << "\n";
       }
       // Metrics on a longer horizon so slow settling is measured, not cut off.
@@ -119,8 +120,7 @@ void write_margins(const fs::path& dir, const std::map<std::string, Design>& des
   for (const auto& [label, design] : designs) {
     for (const char* loop : {"target", "lqg"}) {
       const auto margins = heli::loop_at_a_time_margins(
-          std::string(loop) == "target" ? heli::target_loop(design)
-                                        : heli::lqg_input_loop(design));
+          std::string(loop) == "target" ? heli::target_loop(design) : heli::lqg_input_loop(design));
       for (std::size_t j = 0; j < margins.size(); ++j) {
         const auto& m = margins[j];
         out << label << "," << loop << "," << channels[j] << "," << m.gain_upper_db << ","
@@ -150,11 +150,13 @@ void write_flight(const fs::path& dir, const std::map<std::string, Design>& desi
              << "\n";
       if (std::string(condition) != "noise+gust") continue;
       auto trace = open_csv(dir / ("flight_trace_" + label + ".csv"));  // 10 Hz is enough to plot
-      for (std::size_t j = 0; j < log.columns.size(); ++j) trace << (j ? "," : "") << log.columns[j];
+      for (std::size_t j = 0; j < log.columns.size(); ++j)
+        trace << (j ? "," : "") << log.columns[j];
       trace << "\n";
       const auto stride = static_cast<Eigen::Index>(std::lround(0.1 / c.dt));
       for (Eigen::Index k = 0; k < log.data.rows(); k += stride) {
-        for (Eigen::Index j = 0; j < log.data.cols(); ++j) trace << (j ? "," : "") << log.data(k, j);
+        for (Eigen::Index j = 0; j < log.data.cols(); ++j)
+          trace << (j ? "," : "") << log.data(k, j);
         trace << "\n";
       }
       trace.commit();
@@ -222,7 +224,8 @@ std::vector<RunRecord> read_one_problem_runs(const ConvergenceOptions& o,
 using ByOptimizer = std::map<std::string, std::vector<const RunRecord*>>;
 
 // Per evaluation: 100 log-spaced checkpoints up to the budget.
-void write_per_evaluation(const fs::path& dir, const ByOptimizer& by_optimizer, std::int64_t budget) {
+void write_per_evaluation(const fs::path& dir, const ByOptimizer& by_optimizer,
+                          std::int64_t budget) {
   auto per_eval = open_csv(dir / "fig8_per_evaluation.csv");
   per_eval << "optimizer,evaluations,runs,median,q1,q3\n";
   for (const auto& [label, runs] : by_optimizer) {
@@ -287,8 +290,9 @@ void write_finals(const fs::path& dir, const ByOptimizer& by_optimizer) {
 
 // Pairwise tests at fixed evaluation budgets and at fixed iteration counts;
 // Holm over all pairs at one budget (the family of one table row).
-void write_tests(const fs::path& dir, const ByOptimizer& by_optimizer, const std::vector<RunRecord>& records,
-                 std::int64_t budget, const std::vector<double>& budget_fractions) {
+void write_tests(const fs::path& dir, const ByOptimizer& by_optimizer,
+                 const std::vector<RunRecord>& records, std::int64_t budget,
+                 const std::vector<double>& budget_fractions) {
   auto tests = open_csv(dir / "fig8_tests.csv");
   tests << "unit,at,a,b,median_a,median_b,u,z,p,p_holm,exact,a12,magnitude\n";
   std::vector<std::string> labels;
@@ -327,7 +331,8 @@ void write_tests(const fs::path& dir, const ByOptimizer& by_optimizer, const std
     compare("evaluations", at, [at](const RunRecord& r) { return best_after(r.trace, at); });
   }
   std::size_t common_iterations = std::numeric_limits<std::size_t>::max();
-  for (const auto& r : records) common_iterations = std::min(common_iterations, dense_iteration_prefix(r.trace));
+  for (const auto& r : records)
+    common_iterations = std::min(common_iterations, dense_iteration_prefix(r.trace));
   for (double f : budget_fractions) {
     const auto at = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(std::llround(f * static_cast<double>(common_iterations))));

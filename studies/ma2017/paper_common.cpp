@@ -1,4 +1,4 @@
-#include "optbench/studies/ma2017/paper_common.hpp"
+#include "paper_common.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/stats.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/file_io.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/stats.hpp"
 
 namespace optbench::cli::paper {
 
@@ -61,9 +61,10 @@ nlohmann::json margins_array(const std::vector<heli::LoopMargins>& margins) {
 nlohmann::json summary_json(const std::vector<double>& values) {
   if (values.empty()) return nullptr;
   const stats::Summary s = stats::summarize(values);
-  return {{"n", s.n},         {"median", s.median}, {"q1", s.q1},   {"q3", s.q3},
-          {"mean", s.mean},   {"min", s.min},       {"max", s.max},
-          {"p95", stats::quantile(values, 0.95)}};
+  return {{"n", s.n},       {"median", s.median},
+          {"q1", s.q1},     {"q3", s.q3},
+          {"mean", s.mean}, {"min", s.min},
+          {"max", s.max},   {"p95", stats::quantile(values, 0.95)}};
 }
 }  // namespace
 

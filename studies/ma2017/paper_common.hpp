@@ -7,7 +7,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "optbench/studies/ma2017/robustness.hpp"
+#include "robustness.hpp"
 
 namespace optbench::cli::paper {
 

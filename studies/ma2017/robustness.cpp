@@ -1,16 +1,16 @@
-#include "optbench/studies/ma2017/robustness.hpp"
+#include "robustness.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 
-#include <Eigen/Dense>
 #include <tbb/parallel_for.h>
+#include <Eigen/Dense>
 
-#include "optbench/control/crossings.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
+#include "../../control/crossings.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/rng.hpp"
 
 namespace optbench::heli {
 
@@ -30,8 +30,8 @@ std::complex<double> scalar_response(const StateSpace& s, double omega) {
 // a and b (f(a), f(b) of opposite sign).
 template <class F>
 double refine_root(F&& f, double a, double b) {
-  return control::kernels::bisect_sign_change(
-      f, a, b, [](double u, double v) { return std::sqrt(u * v); });
+  return control::kernels::bisect_sign_change(f, a, b,
+                                              [](double u, double v) { return std::sqrt(u * v); });
 }
 
 double to_db(double factor) { return 20.0 * std::log10(factor); }
@@ -81,7 +81,8 @@ LoopMargins scalar_loop_margins(const StateSpace& scalar_loop, double lo, double
     }
   }
   m.gain_upper_db = to_db(m.gain_upper);
-  m.gain_lower_db = m.gain_lower > 0 ? to_db(m.gain_lower) : -std::numeric_limits<double>::infinity();
+  m.gain_lower_db =
+      m.gain_lower > 0 ? to_db(m.gain_lower) : -std::numeric_limits<double>::infinity();
   return m;
 }
 
@@ -103,7 +104,8 @@ StateSpace loop_at_a_time(const StateSpace& loop, int channel) {
 
 std::vector<LoopMargins> loop_at_a_time_margins(const StateSpace& loop) {
   std::vector<LoopMargins> out;
-  for (int j = 0; j < loop.B.cols(); ++j) out.push_back(scalar_loop_margins(loop_at_a_time(loop, j)));
+  for (int j = 0; j < loop.B.cols(); ++j)
+    out.push_back(scalar_loop_margins(loop_at_a_time(loop, j)));
   return out;
 }
 
@@ -134,11 +136,12 @@ Model apply_factors(const Model& nominal, const double* factors) {
 Model perturbed_model(const Model& nominal, double spread, std::uint64_t seed, int index) {
   check_monte_carlo_inputs(index + 1, spread);
   const std::vector<double> f = draw_factors(index + 1, spread, seed);
-  return apply_factors(nominal, f.data() + static_cast<std::size_t>(index) * parameter_names.size());
+  return apply_factors(nominal,
+                       f.data() + static_cast<std::size_t>(index) * parameter_names.size());
 }
 
-MonteCarloResult monte_carlo(const Model& nominal, const Design& design, int samples,
-                             double spread, std::uint64_t seed) {
+MonteCarloResult monte_carlo(const Model& nominal, const Design& design, int samples, double spread,
+                             std::uint64_t seed) {
   check_monte_carlo_inputs(samples, spread);
   const bool with_observer = design.lqg.L.rows() == inner_states;
   MonteCarloResult result;
@@ -170,8 +173,8 @@ MonteCarloResult monte_carlo(const Model& nominal, const Design& design, int sam
   result.nominal_cost_observer = nominal_sample.cost_observer;
 
   tbb::parallel_for(0, samples, [&](int i) {
-    result.samples[static_cast<std::size_t>(i)] = analyse(
-        apply_factors(nominal, factors.data() + static_cast<std::size_t>(i) * parameter_names.size()));
+    result.samples[static_cast<std::size_t>(i)] = analyse(apply_factors(
+        nominal, factors.data() + static_cast<std::size_t>(i) * parameter_names.size()));
   });
   int stable_state = 0, stable_observer = 0;
   for (const auto& s : result.samples) {
@@ -179,7 +182,8 @@ MonteCarloResult monte_carlo(const Model& nominal, const Design& design, int sam
     stable_observer += s.stable_observer ? 1 : 0;
   }
   result.fraction_stable_state = static_cast<double>(stable_state) / samples;
-  result.fraction_stable_observer = with_observer ? static_cast<double>(stable_observer) / samples : 0.0;
+  result.fraction_stable_observer =
+      with_observer ? static_cast<double>(stable_observer) / samples : 0.0;
   return result;
 }
 

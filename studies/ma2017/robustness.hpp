@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "optbench/studies/ma2017/flight/closed_loop.hpp"
+#include "flight/closed_loop.hpp"
 
 namespace optbench::heli {
 
@@ -64,8 +64,8 @@ struct MonteCarloResult {
   double nominal_cost_state = 0, nominal_cost_observer = 0;
   double fraction_stable_state = 0, fraction_stable_observer = 0;
 };
-MonteCarloResult monte_carlo(const Model& nominal, const Design& design,
-                             int samples, double spread, std::uint64_t seed);
+MonteCarloResult monte_carlo(const Model& nominal, const Design& design, int samples, double spread,
+                             std::uint64_t seed);
 // The perturbed model of sample `index` (same draws as monte_carlo).
 Model perturbed_model(const Model& nominal, double spread, std::uint64_t seed, int index);
 

@@ -10,13 +10,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/file_io.hpp"
-#include "optbench/cli/commands.hpp"
-#include "optbench/studies/ma2017/paper_common.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/harness/version.hpp"
-#include "optbench/studies/ma2017/robustness.hpp"
+#include "../../cli/commands.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/file_io.hpp"
+#include "../../harness/stats.hpp"
+#include "../../harness/version.hpp"
+#include "paper_common.hpp"
+#include "robustness.hpp"
 
 namespace optbench::cli {
 
@@ -53,8 +53,10 @@ void add_robustness_command(CLI::App& app, Dispatch& dispatch) {
     const heli::Model model = heli::load_model_or_default(opts->model_file);
     const auto z = paper::decision_vector("--x", opts->z);
     paper::check_rho(opts->rho);
-    if (!opts->samples_csv.empty()) check_writable("--samples-csv", opts->samples_csv);  // before the work
-    const heli::Design design = heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
+    if (!opts->samples_csv.empty())
+      check_writable("--samples-csv", opts->samples_csv);  // before the work
+    const heli::Design design =
+        heli::design_lqg(model, heli::Weights::from_exponents(z), opts->rho);
     const heli::MonteCarloResult mc =
         heli::monte_carlo(model, design, opts->samples, opts->spread, opts->seed);
     nlohmann::json out;

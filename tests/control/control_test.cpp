@@ -2,11 +2,11 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
-#include "optbench/core/rng.hpp"
-#include "optbench/control/control.hpp"
+#include "../../control/control.hpp"
+#include "../../core/rng.hpp"
 
 namespace {
 using optbench::control::Matrix;
@@ -105,7 +105,8 @@ TEST(Care, FailsLoudlyWithoutStabilisingSolution) {
 TEST(Kalman, ScalarDualClosedForm) {
   // a P + P a - P^2 c^2 / rn + g^2 qn = 0.
   const double a = 0.8, c = 1.5, g = 2.0, qn = 0.4, rn = 0.2;
-  const auto est = control::kalman_gain(mat({{a}}), mat({{c}}), mat({{g}}), mat({{qn}}), mat({{rn}}));
+  const auto est =
+      control::kalman_gain(mat({{a}}), mat({{c}}), mat({{g}}), mat({{qn}}), mat({{rn}}));
   const double p = rn * (a + std::sqrt(a * a + c * c * g * g * qn / rn)) / (c * c);
   EXPECT_NEAR(est.riccati.P(0, 0), p, 1e-12 * p);
   EXPECT_NEAR(est.L(0, 0), p * c / rn, 1e-12 * p * c / rn);

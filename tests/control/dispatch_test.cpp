@@ -7,13 +7,13 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
-#include "optbench/control/dispatch.hpp"
-#include "optbench/control/kernels.hpp"
-#include "optbench/control/small_gemm.hpp"
-#include "optbench/core/rng.hpp"
+#include "../../control/dispatch.hpp"
+#include "../../control/kernels.hpp"
+#include "../../control/small_gemm.hpp"
+#include "../../core/rng.hpp"
 
 namespace {
 namespace ck = optbench::control::kernels;
@@ -79,11 +79,11 @@ TEST(SmallGemm, EveryKernelIsTheOrderedFmaChainBitForBit) {
       }
     for (const auto set : vector_sets()) {
       std::vector<double> c(expected.size(), -1.0);  // the padding rows must stay -1
-      ASSERT_TRUE(ck::small_gemm_with(set, rows, depth, cols, a.data(), lda, b.data(), ldb,
-                                      c.data(), ldc));
+      ASSERT_TRUE(
+          ck::small_gemm_with(set, rows, depth, cols, a.data(), lda, b.data(), ldb, c.data(), ldc));
       for (std::size_t k = 0; k < c.size(); ++k)
-        ASSERT_TRUE(same_bits(c[k], expected[k]))
-            << ck::kernel_set_name(set) << " " << rows << "x" << depth << "x" << cols << " at " << k;
+        ASSERT_TRUE(same_bits(c[k], expected[k])) << ck::kernel_set_name(set) << " " << rows << "x"
+                                                  << depth << "x" << cols << " at " << k;
     }
     std::vector<double> c(expected.size(), -1.0);
     if (ck::small_gemm(rows, depth, cols, a.data(), lda, b.data(), ldb, c.data(), ldc)) {
@@ -130,7 +130,7 @@ TEST(Gram, EveryKernelIsTheDocumentedOrderBitForBit) {
     const long lda = depth + (trial % 3), ldg = n + 1;
     const auto a = random_values(rng, lda * n);
     Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> am(a.data(), depth, n,
-                                                                 Eigen::OuterStride<>(lda));
+                                                                  Eigen::OuterStride<>(lda));
     const Eigen::MatrixXd eigen_gram = am.transpose() * am;
     for (const auto set : vector_sets()) {
       std::vector<double> g(static_cast<std::size_t>(ldg * n), -1.0);
@@ -140,8 +140,8 @@ TEST(Gram, EveryKernelIsTheDocumentedOrderBitForBit) {
           const double expected = gram_reference(a.data() + std::min(i, j) * lda,
                                                  a.data() + std::max(i, j) * lda, depth);
           ASSERT_TRUE(same_bits(g[j * ldg + i], expected))
-              << ck::kernel_set_name(set) << " depth " << depth << " n " << n << " (" << i
-              << "," << j << ")";
+              << ck::kernel_set_name(set) << " depth " << depth << " n " << n << " (" << i << ","
+              << j << ")";
           EXPECT_NEAR(g[j * ldg + i], eigen_gram(i, j), 1e-13 * depth * (1.0 + eigen_gram.norm()));
         }
         EXPECT_EQ(g[j * ldg + n], -1.0);  // padding untouched
@@ -153,7 +153,8 @@ TEST(Gram, EveryKernelIsTheDocumentedOrderBitForBit) {
 // kernels.hpp's padded Gauss-Jordan, with each column update fma(-s, c, a).
 bool gauss_jordan_reference(std::vector<double>& a, int rows, int n, std::vector<double>& largest) {
   std::vector<int> swapped(static_cast<std::size_t>(n));
-  std::vector<double> pivot_row(static_cast<std::size_t>(n)), column(static_cast<std::size_t>(rows));
+  std::vector<double> pivot_row(static_cast<std::size_t>(n)),
+      column(static_cast<std::size_t>(rows));
   auto at = [&](int i, int j) -> double& { return a[static_cast<std::size_t>(j * rows + i)]; };
   for (int k = 0; k < n; ++k) {
     int p = k;
@@ -191,7 +192,8 @@ TEST(GaussJordanDispatched, EveryKernelIsTheFusedEliminationBitForBit) {
     const int n = 1 + static_cast<int>(rng.uniform() * rows);
     std::vector<double> a(static_cast<std::size_t>(rows * n), 0.0);
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) a[j * rows + i] = rng.normal() * std::pow(10.0, (i + trial) % 7 - 3);
+      for (int i = 0; i < n; ++i)
+        a[j * rows + i] = rng.normal() * std::pow(10.0, (i + trial) % 7 - 3);
     std::vector<double> expected = a, largest_expected(static_cast<std::size_t>(n));
     ASSERT_TRUE(gauss_jordan_reference(expected, rows, n, largest_expected));
     for (const auto set : vector_sets()) {
@@ -199,16 +201,17 @@ TEST(GaussJordanDispatched, EveryKernelIsTheFusedEliminationBitForBit) {
       ASSERT_EQ(ck::gauss_jordan_padded_with(set, got.data(), rows, n, largest.data()),
                 ck::Dispatched::done);
       for (std::size_t k = 0; k < got.size(); ++k)
-        ASSERT_TRUE(same_bits(got[k], expected[k])) << ck::kernel_set_name(set) << " " << rows
-                                                    << "x" << n << " at " << k;
+        ASSERT_TRUE(same_bits(got[k], expected[k]))
+            << ck::kernel_set_name(set) << " " << rows << "x" << n << " at " << k;
       for (int k = 0; k < n; ++k) EXPECT_TRUE(same_bits(largest[k], largest_expected[k]));
       // And it is the inverse.
       Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> am(a.data(), n, n,
-                                                                   Eigen::OuterStride<>(rows));
-      Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> inv(got.data(), n, n,
                                                                     Eigen::OuterStride<>(rows));
-      const double residual = (Eigen::MatrixXd(am) * Eigen::MatrixXd(inv) -
-                               Eigen::MatrixXd::Identity(n, n)).norm() / (am.norm() * inv.norm());
+      Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> inv(got.data(), n, n,
+                                                                     Eigen::OuterStride<>(rows));
+      const double residual =
+          (Eigen::MatrixXd(am) * Eigen::MatrixXd(inv) - Eigen::MatrixXd::Identity(n, n)).norm() /
+          (am.norm() * inv.norm());
       EXPECT_LT(residual, 1e-13);
       for (int j = 0; j < n; ++j)
         for (int i = n; i < rows; ++i) EXPECT_EQ(got[j * rows + i], 0.0);  // padding stays zero
@@ -219,17 +222,21 @@ TEST(GaussJordanDispatched, EveryKernelIsTheFusedEliminationBitForBit) {
 TEST(GaussJordanDispatched, SingularNonFiniteAndUnsupportedShapes) {
   for (const auto set : vector_sets()) {
     double largest[3];
-    std::vector<double> rank2 = {1, 2, 0, 0, 0, 0, 0, 0, 2, 4, 1, 0, 0, 0, 0, 0, 3, 6, 1, 0, 0, 0, 0, 0};
-    EXPECT_EQ(ck::gauss_jordan_padded_with(set, rank2.data(), 8, 3, largest), ck::Dispatched::refused);
+    std::vector<double> rank2 = {1, 2, 0, 0, 0, 0, 0, 0, 2, 4, 1, 0,
+                                 0, 0, 0, 0, 3, 6, 1, 0, 0, 0, 0, 0};
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, rank2.data(), 8, 3, largest),
+              ck::Dispatched::refused);
     std::vector<double> nan(24, 0.0);
     nan[0] = 1.0;
     nan[9] = std::numeric_limits<double>::quiet_NaN();
     nan[18] = 1.0;
-    EXPECT_EQ(ck::gauss_jordan_padded_with(set, nan.data(), 8, 3, largest), ck::Dispatched::refused);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, nan.data(), 8, 3, largest),
+              ck::Dispatched::refused);
     std::vector<double> inf(24, 0.0);
     inf[0] = std::numeric_limits<double>::infinity();
     inf[9] = inf[18] = 1.0;
-    EXPECT_EQ(ck::gauss_jordan_padded_with(set, inf.data(), 8, 3, largest), ck::Dispatched::refused);
+    EXPECT_EQ(ck::gauss_jordan_padded_with(set, inf.data(), 8, 3, largest),
+              ck::Dispatched::refused);
     std::vector<double> odd_rows(30, 0.0);
     EXPECT_EQ(ck::gauss_jordan_padded_with(set, odd_rows.data(), 10, 3, largest),
               ck::Dispatched::unavailable);

@@ -5,21 +5,19 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
-#include "optbench/control/control.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/control/kernels.hpp"
+#include "../../control/control.hpp"
+#include "../../control/kernels.hpp"
+#include "../../core/rng.hpp"
 
 namespace {
 namespace ck = optbench::control::kernels;
 using Dyn = Eigen::MatrixXd;
 
 // Eigen's EigenSolver, through the control library (compiled there once).
-double eigen_max_real(const Dyn& a) {
-  return optbench::control::eigenvalues(a).real().maxCoeff();
-}
+double eigen_max_real(const Dyn& a) { return optbench::control::eigenvalues(a).real().maxCoeff(); }
 
 Dyn random_matrix(optbench::Rng& rng, int n, double scale) {
   Dyn a(n, n);
@@ -236,7 +234,12 @@ TEST(GaussJordan, InverseAndLogDeterminant) {
 
 TEST(AllFinite, AgreesWithEigenOnEveryKindOfEntry) {
   const double big = std::numeric_limits<double>::max();
-  const double specials[] = {0.0, -0.0, 1.0, -big, big, std::numeric_limits<double>::denorm_min(),
+  const double specials[] = {0.0,
+                             -0.0,
+                             1.0,
+                             -big,
+                             big,
+                             std::numeric_limits<double>::denorm_min(),
                              std::numeric_limits<double>::infinity(),
                              -std::numeric_limits<double>::infinity(),
                              std::numeric_limits<double>::quiet_NaN()};
@@ -284,7 +287,8 @@ TEST(LeastSquaresColPiv, MatchesEigenColPivQr) {
     ASSERT_TRUE(solve_stack(a, b, x)) << trial;
     const Eigen::Matrix<double, 22, 11> a22 = a.topRows<22>();
     Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 22, 11>> qr(a22);
-    const Eigen::Matrix<double, 11, 11> reference = qr.solve(Eigen::Matrix<double, 22, 11>(b.topRows<22>()));
+    const Eigen::Matrix<double, 11, 11> reference =
+        qr.solve(Eigen::Matrix<double, 22, 11>(b.topRows<22>()));
     // Forward error bound of a least-squares solve: a few cond(A) eps.
     const double cond = qr.matrixR().diagonal().cwiseAbs().maxCoeff() /
                         qr.matrixR().diagonal().cwiseAbs().minCoeff();
@@ -330,8 +334,8 @@ TEST(LogOfProduct, MatchesTheSumOfLogarithmsWithoutOverflow) {
     EXPECT_NEAR(ck::log_of_product(x, n), sum, 1e-12 * std::max(1.0, std::abs(sum))) << trial;
   }
   const double tiny[] = {std::numeric_limits<double>::denorm_min(), 1.0, 0.5};
-  EXPECT_NEAR(ck::log_of_product(tiny, 3), std::log(std::numeric_limits<double>::denorm_min()) +
-                                               std::log(0.5), 1e-12);
+  EXPECT_NEAR(ck::log_of_product(tiny, 3),
+              std::log(std::numeric_limits<double>::denorm_min()) + std::log(0.5), 1e-12);
 }
 
 // The sign iteration stops once its own error estimate is below the
@@ -351,8 +355,7 @@ TEST(CareSignFunction, StoppingOnTheErrorEstimateKeepsRoundingAccuracy) {
     const Eigen::Matrix3d r = Eigen::Matrix3d::Identity() * std::pow(10.0, trial % 5 - 2);
     M11 p, p_strict, g;
     int iterations = 0, strict_iterations = 0;
-    if (ck::care_sign_function<11, 3>(a, b, q, r, p, g, iterations) != ck::CareStatus::ok)
-      continue;
+    if (ck::care_sign_function<11, 3>(a, b, q, r, p, g, iterations) != ck::CareStatus::ok) continue;
     ck::SignIterationSettings strict;
     strict.tolerance = 1e-15;
     const auto strict_status =

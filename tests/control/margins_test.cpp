@@ -4,11 +4,11 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
-#include "optbench/control/margins.hpp"
+#include "../../control/margins.hpp"
 #include "tests/support/third_order_lag.hpp"
 
 namespace optbench::control {
@@ -26,8 +26,8 @@ TEST(Margins, HessenbergResponseMatchesADenseSolve) {
   for (double w : {1e-3, 0.7, 5.0, 300.0}) {
     Eigen::MatrixXcd m = -a.cast<std::complex<double>>();
     m.diagonal().array() += std::complex<double>(0.0, w);
-    const Eigen::MatrixXcd dense = c.cast<std::complex<double>>() *
-                                   m.partialPivLu().solve(b.cast<std::complex<double>>());
+    const Eigen::MatrixXcd dense =
+        c.cast<std::complex<double>>() * m.partialPivLu().solve(b.cast<std::complex<double>>());
     const Eigen::MatrixXcd fast = g(w);
     EXPECT_LT((fast - dense).norm(), 1e-10 * dense.norm()) << "w " << w;
     EXPECT_LT(std::abs(g.entry(w, 2, 1) - dense(2, 1)), 1e-10 * dense.norm());
@@ -155,8 +155,7 @@ TEST(Margins, TheGainMarginNearestZeroDbNamesThePhaseCrossover) {
   // w^2 - 5 w + 6 = 0: w = 2 with |l| = 72 * 5 / (8 * 40) = 9/8 and w = 3
   // with |l| = 72 * 10 / (27 * 45) = 16/27. Gain margins 8/9 (-1.02 dB,
   // at 2 rad/s) and 27/16 (+4.54 dB, at 3 rad/s); the lower one limits.
-  for (const LoopMargins& m :
-       both_paths(Companion({0, 0, 0, 36, 12}, {72, 144, 72}))) {
+  for (const LoopMargins& m : both_paths(Companion({0, 0, 0, 36, 12}, {72, 144, 72}))) {
     EXPECT_NEAR(m.gain_lower, 8.0 / 9.0, 1e-9);
     EXPECT_NEAR(m.gain_upper, 27.0 / 16.0, 1e-9);
     EXPECT_NEAR(m.phase_crossover_lower, 2.0, 1e-9);
@@ -165,8 +164,7 @@ TEST(Margins, TheGainMarginNearestZeroDbNamesThePhaseCrossover) {
   }
   // At gain 100 (inside the stable range 64..121.5) the upper one limits:
   // 121.5/100 is 1.69 dB, 100/64 3.88 dB.
-  for (const LoopMargins& m :
-       both_paths(Companion({0, 0, 0, 36, 12}, {100, 200, 100})))
+  for (const LoopMargins& m : both_paths(Companion({0, 0, 0, 36, 12}, {100, 200, 100})))
     EXPECT_NEAR(m.phase_crossover, 3.0, 1e-9);
 }
 
@@ -188,12 +186,14 @@ TEST(Margins, BalancedDiskConversions) {
 TEST(Margins, BadSizesAreConfigErrors) {
   EXPECT_THROW((void)FrequencyResponse(Matrix::Zero(2, 3), Matrix::Zero(2, 1), Matrix::Zero(1, 2)),
                ConfigError);
-  EXPECT_THROW((void)loop_at_a_time_margins(Matrix::Zero(2, 2), Matrix::Zero(2, 2), Matrix::Zero(1, 2)),
-               ConfigError);
+  EXPECT_THROW(
+      (void)loop_at_a_time_margins(Matrix::Zero(2, 2), Matrix::Zero(2, 2), Matrix::Zero(1, 2)),
+      ConfigError);
   MarginGrid bad;
   bad.points = 1;
-  EXPECT_THROW((void)siso_margins(-Matrix::Identity(1, 1), Matrix::Ones(1, 1), Matrix::Ones(1, 1), bad),
-               ConfigError);
+  EXPECT_THROW(
+      (void)siso_margins(-Matrix::Identity(1, 1), Matrix::Ones(1, 1), Matrix::Ones(1, 1), bad),
+      ConfigError);
 }
 
 }  // namespace

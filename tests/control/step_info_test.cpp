@@ -1,6 +1,6 @@
 // python-control's step metrics (control/step_info.hpp) on responses whose
 // metrics are known in closed form.
-#include "optbench/control/step_info.hpp"
+#include "../../control/step_info.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -31,10 +31,12 @@ TEST(StepInfo, FirstAndSecondOrderResponsesMatchTheClosedForms) {
   // A 2nd-order response with damping 0.5: overshoot exp(-pi z / sqrt(1 - z^2)) = 16.3 %.
   const double zeta = 0.5, wn = 2.0, wd = wn * std::sqrt(1 - zeta * zeta);
   for (int k = 0; k <= n; ++k)
-    y(k) = 1.0 - std::exp(-zeta * wn * t(k)) * (std::cos(wd * t(k)) +
-                                                 zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t(k)));
+    y(k) =
+        1.0 - std::exp(-zeta * wn * t(k)) *
+                  (std::cos(wd * t(k)) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t(k)));
   const StepInfo o = step_info(y, dt, 1.0);
-  EXPECT_NEAR(o.overshoot, 100.0 * std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)), 1e-4);
+  EXPECT_NEAR(o.overshoot, 100.0 * std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)),
+              1e-4);
   EXPECT_NEAR(o.peak_time, std::numbers::pi / wd, 2 * dt);
 }
 

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/classic/functions.hpp"
+#include "../../core/evaluator.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/classic/functions.hpp"
 #include "test_problems.hpp"
 #include "tests/support/evaluation_log.hpp"
 
@@ -128,7 +128,7 @@ TEST(Evaluator, TrajectoriesAreBitIdenticalAcrossThreadCounts) {
 
 }  // namespace optbench
 
-#include "optbench/core/callbacks.hpp"
+#include "../../core/callbacks.hpp"
 
 namespace optbench {
 
@@ -142,7 +142,7 @@ TEST(Callbacks, NoImprovementStopEndsAStalledRunAndTracesCompose) {
   const RunResult r = optimize(*ga, flat, Termination{100000, {}, {}}, 3, observers);
   EXPECT_EQ(r.stop_reason, StopReason::observer);
   EXPECT_GE(r.evaluations, 501);
-  EXPECT_LT(r.evaluations, 501 + 20);  // stops within the batch after patience ran out
+  EXPECT_LT(r.evaluations, 501 + 20);    // stops within the batch after patience ran out
   ASSERT_EQ(trace.points().size(), 1u);  // a constant never improves after the first
   EXPECT_EQ(trace.points()[0].first, 1);
 }

@@ -3,7 +3,7 @@
 // and leave nothing; non-regular inputs are refused. Device nodes are private
 // ones made in a scratch folder (mknod needs root: skipped otherwise), never
 // the real /dev.
-#include "optbench/core/file_io.hpp"
+#include "../../core/file_io.hpp"
 
 #include <fcntl.h>
 #include <sys/socket.h>
@@ -79,7 +79,8 @@ TEST(FileIo, CharacterDeviceIsWrittenInPlaceNotReplaced) {
   const ScratchDir dir(scratch_name("null"));
   fs::create_directories(dir.path());
   const fs::path null = dir / "null";
-  if (!make_char_device(null, 3)) GTEST_SKIP() << "mknod needs root (id -u is " << ::getuid() << ")";
+  if (!make_char_device(null, 3))
+    GTEST_SKIP() << "mknod needs root (id -u is " << ::getuid() << ")";
   write_file_atomically(null, "discarded\n");
   EXPECT_TRUE(is_char_device(null)) << "the device was replaced";
   EXPECT_NO_THROW(check_writable("--out", null));
@@ -90,7 +91,8 @@ TEST(FileIo, FullDeviceIsAnErrorNamingTheFile) {
   const ScratchDir dir(scratch_name("full"));
   fs::create_directories(dir.path());
   const fs::path full = dir / "full";
-  if (!make_char_device(full, 7)) GTEST_SKIP() << "mknod needs root (id -u is " << ::getuid() << ")";
+  if (!make_char_device(full, 7))
+    GTEST_SKIP() << "mknod needs root (id -u is " << ::getuid() << ")";
   const std::string error = what_of([&] { write_file_atomically(full, "x"); });
   EXPECT_NE(error.find(full.string()), std::string::npos) << error;
   EXPECT_NE(error.find(std::strerror(ENOSPC)), std::string::npos) << error;
@@ -189,9 +191,11 @@ TEST(FileIo, NonRegularInputsAreRefused) {
   const ScratchDir dir(scratch_name("inputs"));
   fs::create_directories(dir / "folder");
   ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
-  const std::string fifo = config_error_of([&] { check_readable_kind("suite file", dir / "fifo"); });
-  EXPECT_NE(fifo.find("suite file: '" + (dir / "fifo").string() + "' is a FIFO, not a regular file"),
-            std::string::npos)
+  const std::string fifo =
+      config_error_of([&] { check_readable_kind("suite file", dir / "fifo"); });
+  EXPECT_NE(
+      fifo.find("suite file: '" + (dir / "fifo").string() + "' is a FIFO, not a regular file"),
+      std::string::npos)
       << fifo;
   EXPECT_NE(config_error_of([&] { check_readable_kind("f", dir / "folder"); }).find("is a folder"),
             std::string::npos);

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/json_input.hpp"
+#include "../../core/json_input.hpp"
 
 namespace {
 
@@ -20,10 +20,10 @@ TEST(ShortenForMessage, KeepsPrintableTextAndValidUtf8) {
 TEST(ShortenForMessage, EscapesControlBytesAndIllFormedUtf8) {
   EXPECT_EQ(shorten_for_message("a\nb\x1b[0m\x7f"), "a\\x0ab\\x1b[0m\\x7f");
   EXPECT_EQ(shorten_for_message("\xff\xfe"), "\\xff\\xfe");
-  EXPECT_EQ(shorten_for_message("\xc0\xaf"), "\\xc0\\xaf");          // overlong
-  EXPECT_EQ(shorten_for_message("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // surrogate
+  EXPECT_EQ(shorten_for_message("\xc0\xaf"), "\\xc0\\xaf");                    // overlong
+  EXPECT_EQ(shorten_for_message("\xed\xa0\x80"), "\\xed\\xa0\\x80");           // surrogate
   EXPECT_EQ(shorten_for_message("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // > U+10FFFF
-  EXPECT_EQ(shorten_for_message("\xe2\x82"), "\\xe2\\x82");  // cut sequence
+  EXPECT_EQ(shorten_for_message("\xe2\x82"), "\\xe2\\x82");                    // cut sequence
 }
 
 TEST(ShortenForMessage, CutsWithoutSplittingASequence) {

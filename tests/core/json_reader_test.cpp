@@ -1,13 +1,13 @@
 // core/json_reader.hpp: the one reader of outside JSON files names the
 // origin, the field's path and the value in every message.
-#include "optbench/core/json_reader.hpp"
+#include "../../core/json_reader.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <string>
 
-#include "optbench/core/errors.hpp"
+#include "../../core/errors.hpp"
 #include "../support/config_error.hpp"
 
 namespace optbench {
@@ -41,9 +41,13 @@ TEST(JsonReader, MessagesNameOriginPathAndValue) {
 
 TEST(JsonReader, OnlyKeysNamesTheUnknownKeyAndTheAllowedOnes) {
   const JsonReader root(document, "", "demo");
-  EXPECT_EQ(config_error_of([&] { root.only_keys({"name", "n"}); }),
+  EXPECT_EQ(config_error_of([&] {
+              root.only_keys({"name", "n"});
+            }),
             "demo: unknown key 'f' (allowed: name, n)");
-  EXPECT_EQ(config_error_of([&] { root.only_keys({"name", "n", "f", "list", "nested", "none"}); }),
+  EXPECT_EQ(config_error_of([&] {
+              root.only_keys({"name", "n", "f", "list", "nested", "none"});
+            }),
             "(no ConfigError)");
   json with_metadata = {{"$schema", "s"}, {"_comment", "c"}, {"n", 1}};
   const JsonReader meta(with_metadata, "", "demo");

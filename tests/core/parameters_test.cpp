@@ -2,11 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/parameters.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../core/parameters.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 
 namespace optbench {
 
@@ -99,9 +99,13 @@ TEST(Registries, RetiredPresetNamesStandForTheirSuccessor) {
 // the entry is made, and fill only what the user did not give.
 TEST(Registries, PresetsAreValidatedDataAndGivenValuesWin) {
   const auto bad = [](const char* values) {
-    return OptimizerDefinition{"t", "test", {ParameterSpec::choice("preset", {"none", "p"}, "x"),
-                                             ParameterSpec::real("a", 1.0, 0.0, 2.0, "a")},
-                               {}, [](const Parameters&, Evaluator&, Rng&) {}, {{"p", values}}};
+    return OptimizerDefinition{"t",
+                               "test",
+                               {ParameterSpec::choice("preset", {"none", "p"}, "x"),
+                                ParameterSpec::real("a", 1.0, 0.0, 2.0, "a")},
+                               {},
+                               [](const Parameters&, Evaluator&, Rng&) {},
+                               {{"p", values}}};
   };
   EXPECT_THROW((void)optimizer_entry(bad(R"({"a": 5})")), ConfigError);
   EXPECT_THROW((void)optimizer_entry(bad(R"({"b": 1})")), ConfigError);

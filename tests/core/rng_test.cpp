@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "optbench/core/rng.hpp"
+#include "../../core/rng.hpp"
 
 namespace optbench {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "optbench/core/problem.hpp"
+#include "../../core/problem.hpp"
 
 namespace optbench::testing {
 
@@ -15,12 +15,10 @@ class SlowSphere final : public Problem {
  public:
   SlowSphere(Eigen::Index d, double microseconds) : d_(d), microseconds_(microseconds) {}
   std::string name() const override { return "slow-sphere"; }
-  Bounds bounds() const override {
-    return {Vector::Constant(d_, -5.0), Vector::Constant(d_, 5.0)};
-  }
+  Bounds bounds() const override { return {Vector::Constant(d_, -5.0), Vector::Constant(d_, 5.0)}; }
   double evaluate(const VectorRef& x) const override {
-    const auto until = std::chrono::steady_clock::now() +
-                       std::chrono::duration<double, std::micro>(microseconds_);
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(microseconds_);
     volatile double sink = 0.0;
     while (std::chrono::steady_clock::now() < until) sink = sink + 1.0;
     return x.squaredNorm();

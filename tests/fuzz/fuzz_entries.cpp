@@ -9,14 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/suite.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/command/reply.hpp"
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/registry.hpp"
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/suite.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/command/reply.hpp"
+#include "../../problems/helicopter/model.hpp"
+#include "../../problems/registry.hpp"
+#include "../../problems/sysid/flight_record.hpp"
 
 namespace optbench::fuzz {
 
@@ -131,13 +131,11 @@ void command_reply(std::string_view bytes) {
 }
 
 const std::vector<Target>& targets() {
-  static const std::vector<Target> all = {{"suite_file", &suite_file},
-                                          {"model_file", &model_file},
-                                          {"flight_record", &flight_record},
-                                          {"cli_values", &cli_values},
-                                          {"parameters", &parameters},
-                                          {"cli_lists", &cli_lists},
-                                          {"command_reply", &command_reply}};
+  static const std::vector<Target> all = {
+      {"suite_file", &suite_file},       {"model_file", &model_file},
+      {"flight_record", &flight_record}, {"cli_values", &cli_values},
+      {"parameters", &parameters},       {"cli_lists", &cli_lists},
+      {"command_reply", &command_reply}};
   return all;
 }
 

@@ -12,13 +12,13 @@
 
 namespace optbench::fuzz {
 
-void suite_file(std::string_view bytes);      // parse_suite (harness/suite.hpp)
-void model_file(std::string_view bytes);      // heli::model_from_json
-void flight_record(std::string_view bytes);   // sysid::parse_flight_record
-void cli_values(std::string_view bytes);      // parse_finite_number, parse_json_text
-void parameters(std::string_view bytes);      // Parameters::parse + make, every registry entry
-void cli_lists(std::string_view bytes);       // parse_number_list (`--x 3,3,3,0,...`)
-void command_reply(std::string_view bytes);   // command::read_reply (an external program's reply)
+void suite_file(std::string_view bytes);     // parse_suite (harness/suite.hpp)
+void model_file(std::string_view bytes);     // heli::model_from_json
+void flight_record(std::string_view bytes);  // sysid::parse_flight_record
+void cli_values(std::string_view bytes);     // parse_finite_number, parse_json_text
+void parameters(std::string_view bytes);     // Parameters::parse + make, every registry entry
+void cli_lists(std::string_view bytes);      // parse_number_list (`--x 3,3,3,0,...`)
+void command_reply(std::string_view bytes);  // command::read_reply (an external program's reply)
 
 using Entry = void (*)(std::string_view);
 struct Target {

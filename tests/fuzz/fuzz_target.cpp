@@ -7,7 +7,6 @@
 #include "tests/fuzz/fuzz_entries.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  optbench::fuzz::OPTBENCH_FUZZ_ENTRY(
-      std::string_view(reinterpret_cast<const char*>(data), size));
+  optbench::fuzz::OPTBENCH_FUZZ_ENTRY(std::string_view(reinterpret_cast<const char*>(data), size));
   return 0;
 }

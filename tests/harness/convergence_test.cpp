@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../harness/convergence.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench {
 namespace {

@@ -16,14 +16,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/directory_lock.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/atomic_file.hpp"
+#include "../../harness/directory_lock.hpp"
+#include "../../harness/job_list.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/support/run_files.hpp"
 
 namespace optbench {
@@ -60,7 +60,8 @@ std::map<std::string, json> results_of(const fs::path& dir) {
 std::map<std::string, fs::file_time_type> times_of(const fs::path& dir) {
   std::map<std::string, fs::file_time_type> out;
   for (const auto& entry : fs::recursive_directory_iterator(dir / "runs"))
-    if (entry.is_regular_file()) out[fs::relative(entry.path(), dir).string()] = entry.last_write_time();
+    if (entry.is_regular_file())
+      out[fs::relative(entry.path(), dir).string()] = entry.last_write_time();
   return out;
 }
 
@@ -203,7 +204,8 @@ TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
   // ga's parameters as it runs them, every default written out: the same
   // experiment, accepted without --resume, every run's result unchanged.
   json written_out = suite_json(2);
-  written_out["optimizers"][1]["parameters"] = optimizer_registry().make("ga", json::object())->parameters();
+  written_out["optimizers"][1]["parameters"] =
+      optimizer_registry().make("ga", json::object())->parameters();
   EXPECT_NO_THROW(run_suite(parse_suite(written_out), dir, quiet_runner()));
   const auto after = results_of(dir);
   ASSERT_EQ(after.size(), before.size());
@@ -211,7 +213,8 @@ TEST(GrowSuite, DefaultsWrittenOutChangeNothing) {
     ASSERT_TRUE(after.contains(file)) << file;
     EXPECT_EQ(after.at(file).at("result"), record.at("result")) << file;
     EXPECT_EQ(after.at(file).at("optimizer").at("effective_parameters"),
-              record.at("optimizer").at("effective_parameters")) << file;
+              record.at("optimizer").at("effective_parameters"))
+        << file;
   }
   // A parameter that differs from the default is still refused.
   json changed = suite_json(2);

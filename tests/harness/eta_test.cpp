@@ -2,7 +2,7 @@
 // budgets and the run times it is told, so no timing is measured here.
 #include <gtest/gtest.h>
 
-#include "optbench/harness/eta.hpp"
+#include "../../harness/eta.hpp"
 
 namespace optbench {
 namespace {
@@ -32,8 +32,8 @@ TEST(EtaEstimate, CheapRunsFirstDoNotPromiseAnEarlyEnd) {
   // The case of the issue: cheap D = 2 runs first. Counting runs, 9 of 10
   // done in 9 s says 1 s is left; by cost the last run (budget 40 x the
   // measured cost of its problem, 20x dearer per evaluation) needs far more.
-  EtaEstimate eta({{0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20},
-                   {1, 400}, {1, 400}});
+  EtaEstimate eta(
+      {{0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {0, 20}, {1, 400}, {1, 400}});
   for (int k = 0; k < 8; ++k) eta.finished(0, 20, 0.5);
   eta.finished(1, 400, 200.0);
   const double by_runs = 204.0 / 9.0 * 1.0;

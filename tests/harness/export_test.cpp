@@ -15,11 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/export_coco.hpp"
-#include "optbench/harness/export_ioh.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../harness/export_coco.hpp"
+#include "../../harness/export_ioh.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/quiet_suite.hpp"
 #include "tests/support/text_file.hpp"
 
@@ -71,7 +71,8 @@ TEST(ExportIoh, MetaFileAndDatFilesAsTheAnalyzerLoggerWritesThem) {
   EXPECT_EQ(run["best"]["y"].get<double>(), record->result.best_value - f_opt);  // f - f_opt
   // .dat: per run the header, then strictly improving raw_y at increasing
   // evaluations, and the last evaluation (the budget) repeating the best.
-  std::istringstream dat(read_text(dir / "ioh" / "de" / "data_f8_Rosenbrock" / "IOHprofiler_f8_DIM3.dat"));
+  std::istringstream dat(
+      read_text(dir / "ioh" / "de" / "data_f8_Rosenbrock" / "IOHprofiler_f8_DIM3.dat"));
   std::string line;
   int headers = 0;
   long last_e = 0;
@@ -90,8 +91,10 @@ TEST(ExportIoh, MetaFileAndDatFilesAsTheAnalyzerLoggerWritesThem) {
     EXPECT_FALSE(fields >> rest) << line;  // two columns only
     if (last_e > 0) {
       EXPECT_GT(e, last_e);
-      if (e < 300) EXPECT_LT(y, last_y);
-      else EXPECT_LE(y, last_y);
+      if (e < 300)
+        EXPECT_LT(y, last_y);
+      else
+        EXPECT_LE(y, last_y);
     }
     last_e = e;
     last_y = y;
@@ -125,8 +128,10 @@ std::vector<AnalyzerRun> read_analyzer_dat(const fs::path& path) {
     std::istringstream fields(line);
     long e = 0;
     double y = 0;
-    if (!(fields >> e >> y) || runs.empty()) ADD_FAILURE() << path << ": " << line;
-    else runs.back().lines.emplace_back(e, y);
+    if (!(fields >> e >> y) || runs.empty())
+      ADD_FAILURE() << path << ": " << line;
+    else
+      runs.back().lines.emplace_back(e, y);
   }
   return runs;
 }
@@ -157,7 +162,8 @@ TEST(ExportIoh, IohAnalyzersErtFromTheFilesEqualsTheReportsErt) {
     "problems": [{"label": "f{function}-i{instance}-d{dimension}", "name": "bbob",
                   "grid": {"function": [1, 2, 8], "instance": [1, 2, 3], "dimension": [2, 3]}}],
     "optimizers": [{"label": "de", "name": "de"}, {"label": "random", "name": "random"}]
-  })")), dir);
+  })")),
+                           dir);
   const LoadedResults r = load_results(dir);
   ASSERT_EQ(export_ioh(r, dir / "ioh"), 72u);
   const json stats = compute_report_stats(r);
@@ -171,7 +177,8 @@ TEST(ExportIoh, IohAnalyzersErtFromTheFilesEqualsTheReportsErt) {
       const fs::path folder = dir / "ioh" / opt;
       fs::path meta_path;
       for (const auto& e : fs::directory_iterator(folder))
-        if (e.path().filename().string().rfind("IOHprofiler_f" + std::to_string(fid) + "_", 0) == 0 &&
+        if (e.path().filename().string().rfind("IOHprofiler_f" + std::to_string(fid) + "_", 0) ==
+                0 &&
             e.path().extension() == ".json")
           meta_path = e.path();
       ASSERT_FALSE(meta_path.empty()) << function << " " << opt;
@@ -220,10 +227,13 @@ TEST(ExportCoco, InfoDatAndTdatFilesInTheBbobFormat) {
   std::getline(lines, l1);
   std::getline(lines, l2);
   std::getline(lines, l3);
-  EXPECT_EQ(l1.rfind("suite = 'bbob', funcId = 1, DIM = 2, Precision = 1.000e-08, algId = 'de'", 0), 0u) << l1;
+  EXPECT_EQ(l1.rfind("suite = 'bbob', funcId = 1, DIM = 2, Precision = 1.000e-08, algId = 'de'", 0),
+            0u)
+      << l1;
   EXPECT_EQ(l2, "%");
   EXPECT_TRUE(std::regex_match(
-      l3, std::regex(R"(data_f1/bbobexp_f1_DIM2\.dat, 1:200\|\d\.\de[+-]\d\d, 2:200\|\d\.\de[+-]\d\d)")))
+      l3, std::regex(
+              R"(data_f1/bbobexp_f1_DIM2\.dat, 1:200\|\d\.\de[+-]\d\d, 2:200\|\d\.\de[+-]\d\d)")))
       << l3;
   std::string l4;
   std::getline(lines, l4);
@@ -234,14 +244,18 @@ TEST(ExportCoco, InfoDatAndTdatFilesInTheBbobFormat) {
   char fopt_text[64];
   std::snprintf(fopt_text, sizeof fopt_text, "%13.12e", f_opt);
   const std::string header =
-      std::string("% f evaluations | g evaluations | best noise-free fitness - Fopt (") + fopt_text +
-      ") + sum g_i+ | measured fitness | best measured fitness or single-digit g-values | x1 | x2...";
+      std::string("% f evaluations | g evaluations | best noise-free fitness - Fopt (") +
+      fopt_text +
+      ") + sum g_i+ | measured fitness | best measured fitness or single-digit g-values | x1 | "
+      "x2...";
   for (const char* ext : {".dat", ".tdat"}) {
-    std::istringstream data(read_text(dir / "coco" / "de" / "data_f1" / (std::string("bbobexp_f1_DIM2") + ext)));
+    std::istringstream data(
+        read_text(dir / "coco" / "de" / "data_f1" / (std::string("bbobexp_f1_DIM2") + ext)));
     std::string line;
     std::getline(data, line);
     EXPECT_EQ(line, header) << ext;
-    const std::regex row(R"((\d+) 0 ([+-]\d\.\d{9}e[+-]\d\d) ([+-]\d\.\d{9}e[+-]\d\d) ([+-]\d\.\d{9}e[+-]\d\d))");
+    const std::regex row(
+        R"((\d+) 0 ([+-]\d\.\d{9}e[+-]\d\d) ([+-]\d\.\d{9}e[+-]\d\d) ([+-]\d\.\d{9}e[+-]\d\d))");
     long first = -1, last = 0;
     double last_precision = 1e300;
     int rows = 0;

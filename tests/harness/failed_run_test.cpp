@@ -17,15 +17,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
-#include "optbench/optimizers/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../harness/atomic_file.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/support/run_files.hpp"
 
 namespace optbench {
@@ -173,9 +173,9 @@ TEST(FailedRuns, ThrowingOptimizerFailsOnlyItsOwnRunsAndTheSuiteGoesOn) {
       for (int run = 0; run < suite.runs; ++run) {
         const std::string id = p.label + "/" + o.label + "/" + std::to_string(run);
         if (expected_failed.count(id))
-          in_order.push_back(id + ": " + (o.label == "flaky"
-                                              ? "injected optimiser bug: index out of range"
-                                              : "an exception not derived from std::exception"));
+          in_order.push_back(id + ": " +
+                             (o.label == "flaky" ? "injected optimiser bug: index out of range"
+                                                 : "an exception not derived from std::exception"));
       }
   EXPECT_EQ(s.failures, in_order);
   const std::string report = failure_report(s);
@@ -328,12 +328,12 @@ json limited_suite_json() {
 }
 
 TEST(SuiteTimeLimit, ValidatedWithFieldAndValueInTheMessage) {
-  for (const auto& [value, fragment] :
-       std::vector<std::pair<json, std::string>>{{json(0), "= 0 must be finite and > 0"},
-                                                 {json(-2.5), "= -2.5 must be finite and > 0"},
-                                                 {json("1"), "must be a number of seconds, got string \"1\""},
-                                                 {json(nullptr), "got null"},
-                                                 {json(true), "got boolean"}}) {
+  for (const auto& [value, fragment] : std::vector<std::pair<json, std::string>>{
+           {json(0), "= 0 must be finite and > 0"},
+           {json(-2.5), "= -2.5 must be finite and > 0"},
+           {json("1"), "must be a number of seconds, got string \"1\""},
+           {json(nullptr), "got null"},
+           {json(true), "got boolean"}}) {
     json s = limited_suite_json();
     s["max_evaluation_seconds"] = value;
     try {
@@ -404,9 +404,9 @@ TEST(StaleTemporaries, NamePattern) {
   EXPECT_TRUE(is_temporary_name("suite.json.99.0.partial"));
   EXPECT_FALSE(is_temporary_name("run-0001.json"));
   EXPECT_FALSE(is_temporary_name("notes.partial"));
-  EXPECT_FALSE(is_temporary_name("run.json.12.partial"));      // one number only
-  EXPECT_FALSE(is_temporary_name("run.json.12a.3.partial"));   // not a pid
-  EXPECT_FALSE(is_temporary_name(".1.2.partial"));             // no target
+  EXPECT_FALSE(is_temporary_name("run.json.12.partial"));     // one number only
+  EXPECT_FALSE(is_temporary_name("run.json.12a.3.partial"));  // not a pid
+  EXPECT_FALSE(is_temporary_name(".1.2.partial"));            // no target
   EXPECT_FALSE(is_temporary_name("run.json.1.2.partial.bak"));
 }
 

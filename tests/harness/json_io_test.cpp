@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/config_error.hpp"
 
 namespace optbench {
@@ -25,8 +25,7 @@ TEST(JsonIo, DeepNestingIsAnErrorNotACrash) {
   EXPECT_NE(message.find("nested deeper than"), std::string::npos) << message;
   EXPECT_LT(message.size(), 600u) << "message quotes the whole input";
   // Up to the limit is fine.
-  const std::string ok =
-      std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
   EXPECT_NO_THROW((void)parse_json_text("--params", ok));
 }
 
@@ -40,7 +39,8 @@ TEST(JsonIo, DuplicateKeysAreAnError) {
 
 TEST(JsonIo, InvalidJsonMessageIsTruncated) {
   const std::string big = "{\"description\": \"" + std::string(100000, 'x');
-  const std::string message = config_error_of([&] { (void)parse_json_text("--problem-options", big); });
+  const std::string message =
+      config_error_of([&] { (void)parse_json_text("--problem-options", big); });
   EXPECT_NE(message.find("is not valid JSON"), std::string::npos) << message;
   EXPECT_LT(message.size(), 600u);
 }
@@ -49,8 +49,9 @@ TEST(JsonIo, FileSizeLimit) {
   const std::string message =
       config_error_of([] { (void)read_text_file("suite file", "/dev/zero", 1 << 20); });
   EXPECT_NE(message.find("larger than the limit"), std::string::npos) << message;
-  EXPECT_NE(config_error_of([] { (void)read_text_file("f", "/nonexistent/x.json"); }).find("cannot open"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error_of([] { (void)read_text_file("f", "/nonexistent/x.json"); }).find("cannot open"),
+      std::string::npos);
 }
 
 TEST(JsonIo, SuiteFilesUseTheLimits) {
@@ -60,9 +61,12 @@ TEST(JsonIo, SuiteFilesUseTheLimits) {
     std::ofstream(dir / "deep.json") << std::string(60000, '[');
     std::ofstream(dir / "dup.json") << R"({"name": "a", "name": "b"})";
   }
-  EXPECT_NE(config_error_of([&] { (void)load_suite_file(dir / "deep.json"); }).find("nested deeper"),
-            std::string::npos);
-  EXPECT_NE(config_error_of([&] { (void)load_suite_file(dir / "dup.json"); }).find("duplicate key 'name'"),
+  EXPECT_NE(
+      config_error_of([&] { (void)load_suite_file(dir / "deep.json"); }).find("nested deeper"),
+      std::string::npos);
+  EXPECT_NE(config_error_of([&] {
+              (void)load_suite_file(dir / "dup.json");
+            }).find("duplicate key 'name'"),
             std::string::npos);
   std::filesystem::remove_all(dir);
 }
@@ -89,7 +93,8 @@ TEST(JsonIo, UnsignedIntegersNeverWrap) {
   for (const char* bad : {"-1", "18446744073709551616", "0x3", "1.5", "", " 1", "+1"})
     EXPECT_THROW((void)parse_unsigned("--seed", bad), ConfigError) << bad;
   EXPECT_THROW((void)parse_unsigned("--budget", "0", 1, 1ull << 40), ConfigError);
-  const std::string m = config_error_of([] { (void)parse_unsigned("--budget", "99999999999999999999999", 1, 1ull << 40); });
+  const std::string m = config_error_of(
+      [] { (void)parse_unsigned("--budget", "99999999999999999999999", 1, 1ull << 40); });
   EXPECT_NE(m.find("--budget"), std::string::npos) << m;
 }
 }  // namespace
@@ -107,7 +112,8 @@ TEST(JsonIo, SuiteFilesAcceptSchemaAndComments) {
   EXPECT_EQ(suite.name, "t");
   // Other unknown keys are still errors, and a huge key is quoted short.
   const std::string bad = R"({"name": "t", ")" + std::string(5000, 'k') + R"(": 1})";
-  const std::string m = config_error_of([&] { (void)parse_suite(parse_json_text("suite", bad), "."); });
+  const std::string m =
+      config_error_of([&] { (void)parse_suite(parse_json_text("suite", bad), "."); });
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m.substr(0, 300);
   EXPECT_LT(m.size(), 600u);
 }

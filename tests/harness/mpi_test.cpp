@@ -40,7 +40,8 @@ const std::string mpirun = OPTBENCH_MPIRUN;
 
 fs::path work_dir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("optbench_mpi_test_" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("optbench_mpi_test_" + std::to_string(::getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -76,7 +77,8 @@ int shell(const std::string& command, const fs::path& log) {
 }
 
 std::string mpi_command(int ranks, const std::string& args) {
-  return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+  return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+         "OMPI_MCA_rmaps_base_oversubscribe=1 " +
          mpirun + " --oversubscribe -np " + std::to_string(ranks) + " " + optbench + " " + args;
 }
 
@@ -85,9 +87,9 @@ pid_t start_mpirun(int ranks, const fs::path& out, const fs::path& log) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::setpgid(0, 0);
-    const std::string command = "exec " + mpi_command(ranks, "run '" + suite_file().string() +
-                                                                 "' --out '" + out.string() +
-                                                                 "' --threads 1") +
+    const std::string command = "exec " +
+                                mpi_command(ranks, "run '" + suite_file().string() + "' --out '" +
+                                                       out.string() + "' --threads 1") +
                                 " > '" + log.string() + "' 2>&1";
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
@@ -137,7 +139,8 @@ pid_t find_rank(pid_t root, int rank) {
     bool has = false;
     for (std::size_t at = 0; at < env.size();) {
       const std::size_t end = env.find('\0', at);
-      if (env.compare(at, (end == std::string::npos ? env.size() : end) - at, wanted) == 0) has = true;
+      if (env.compare(at, (end == std::string::npos ? env.size() : end) - at, wanted) == 0)
+        has = true;
       if (end == std::string::npos) break;
       at = end + 1;
     }
@@ -209,7 +212,8 @@ TEST(Mpi, KilledWorkerThenResumeWithoutMpi) {
   const std::size_t written = run_files(out);
   ASSERT_LT(written, static_cast<std::size_t>(total_runs)) << "the suite ended before the kill";
   // Nothing written is truncated: every file is one of the reference's.
-  for (const auto& [path, record] : results_of(out)) EXPECT_EQ(record, reference().at(path)) << path;
+  for (const auto& [path, record] : results_of(out))
+    EXPECT_EQ(record, reference().at(path)) << path;
 
   // status reports the missing runs before the resume.
   const fs::path status_log = work_dir() / "killed_status.log";
@@ -231,13 +235,15 @@ TEST(Mpi, KilledWorkerThenResumeWithoutMpi) {
                   resume_log),
             0)
       << read_text(resume_log);
-  EXPECT_NE(read_text(resume_log).find(std::to_string(total_runs - written) + " runs written, " +
-                                       std::to_string(written) + " already complete"),
+  EXPECT_NE(read_text(resume_log)
+                .find(std::to_string(total_runs - written) + " runs written, " +
+                      std::to_string(written) + " already complete"),
             std::string::npos)
       << read_text(resume_log);
   EXPECT_EQ(results_of(out), reference());
   EXPECT_EQ(partial_files(out), 0u);
-  EXPECT_EQ(shell(optbench + " status '" + out.string() + "'", status_log), 0) << read_text(status_log);
+  EXPECT_EQ(shell(optbench + " status '" + out.string() + "'", status_log), 0)
+      << read_text(status_log);
 }
 
 TEST(Mpi, SigtermStopsCleanlyThenResumeWithTwoRanks) {
@@ -253,7 +259,8 @@ TEST(Mpi, SigtermStopsCleanlyThenResumeWithTwoRanks) {
   ASSERT_LT(written, static_cast<std::size_t>(total_runs)) << "the suite ended before SIGTERM";
   // (A temporary may be left only if mpirun's SIGKILL, sent a moment after
   // its SIGTERM, caught rank 0 inside a write; the resume removes it.)
-  for (const auto& [path, record] : results_of(out)) EXPECT_EQ(record, reference().at(path)) << path;
+  for (const auto& [path, record] : results_of(out))
+    EXPECT_EQ(record, reference().at(path)) << path;
 
   const fs::path resume_log = work_dir() / "sigterm_resume.log";
   ASSERT_EQ(shell(mpi_command(2, "run '" + suite_file().string() + "' --out '" + out.string() +
@@ -272,16 +279,18 @@ TEST(Shards, ThreeConcurrentShardProcessesGiveTheWholeSuite) {
   for (int i = 1; i <= 3; ++i) {
     const pid_t pid = ::fork();
     if (pid == 0) {
-      const std::string command = "exec " + optbench + " run '" + suite_file().string() +
-                                  "' --out '" + out.string() + "' --threads 1 --quiet --shard " +
-                                  std::to_string(i) + "/3 > '" + (work_dir() / ("shard" + std::to_string(i) + ".log")).string() + "' 2>&1";
+      const std::string command =
+          "exec " + optbench + " run '" + suite_file().string() + "' --out '" + out.string() +
+          "' --threads 1 --quiet --shard " + std::to_string(i) + "/3 > '" +
+          (work_dir() / ("shard" + std::to_string(i) + ".log")).string() + "' 2>&1";
       ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
     shards.push_back(pid);
   }
   for (std::size_t i = 0; i < shards.size(); ++i)
-    EXPECT_EQ(wait_exit(shards[i]), 0) << read_text(work_dir() / ("shard" + std::to_string(i + 1) + ".log"));
+    EXPECT_EQ(wait_exit(shards[i]), 0)
+        << read_text(work_dir() / ("shard" + std::to_string(i + 1) + ".log"));
   EXPECT_EQ(results_of(out), reference());
 }
 

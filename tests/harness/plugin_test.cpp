@@ -10,15 +10,14 @@
 
 #include <gtest/gtest.h>
 
-
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/plugin.hpp"
-#include "optbench/harness/plugin.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../core/plugin.hpp"
+#include "../../harness/plugin.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 #include "tests/support/config_error.hpp"
 
 namespace optbench {
@@ -50,8 +49,8 @@ TEST(Plugins, EntriesJoinTheRegistriesAndRunDeterministically) {
 }
 
 TEST(Plugins, AnotherAbiIsRefusedNamingBoth) {
-  const std::string m =
-      config_error_of([] { (void)load_plugin(OPTBENCH_TEST_WRONG_ABI_PLUGIN, "suite.plugins[0]"); });
+  const std::string m = config_error_of(
+      [] { (void)load_plugin(OPTBENCH_TEST_WRONG_ABI_PLUGIN, "suite.plugins[0]"); });
   EXPECT_NE(m.find("suite.plugins[0]"), std::string::npos) << m;
   EXPECT_NE(m.find("optbench ABI " + std::to_string(kPluginAbi + 1)), std::string::npos) << m;
   EXPECT_NE(m.find("this optbench has optbench ABI " + std::to_string(kPluginAbi)),
@@ -61,7 +60,8 @@ TEST(Plugins, AnotherAbiIsRefusedNamingBoth) {
 }
 
 TEST(Plugins, NotAPluginMissingFileAndTakenNamesAreConfigErrors) {
-  std::string m = config_error_of([] { (void)load_plugin(OPTBENCH_TEST_NOT_A_PLUGIN, "--plugin"); });
+  std::string m =
+      config_error_of([] { (void)load_plugin(OPTBENCH_TEST_NOT_A_PLUGIN, "--plugin"); });
   EXPECT_NE(m.find("is not an optbench plugin"), std::string::npos) << m;
   m = config_error_of([] { (void)load_plugin("/nonexistent/libnothing.so", "--plugin"); });
   EXPECT_NE(m.find("--plugin: plugin '/nonexistent/libnothing.so' is not a file"),
@@ -96,8 +96,9 @@ TEST(Plugins, TruncatedCopiesAreConfigErrorsNotCrashes) {
   }
   const auto text = dir / "text.so";
   std::ofstream(text) << "not an ELF file\n";
-  EXPECT_NE(config_error_of([&] { (void)load_plugin(text, "--plugin"); }).find("no ELF magic number"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error_of([&] { (void)load_plugin(text, "--plugin"); }).find("no ELF magic number"),
+      std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/run_record.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/run_record.hpp"
 
 namespace optbench {
 namespace {
@@ -88,7 +88,8 @@ TEST(OptimizeOut, KnownOptimumGivesFOptAndPrecisionInTheOutputAndTheFile) {
   const fs::path file = dir / "run.json";
   ASSERT_EQ(optbench("optimize --problem bbob --problem-options "
                      "'{\"function\": 3, \"instance\": 2, \"dimension\": 2}' --optimizer de "
-                     "--budget 200 --seed 5 --out '" + file.string() + "'",
+                     "--budget 200 --seed 5 --out '" +
+                         file.string() + "'",
                      dir / "stdout", dir / "stderr"),
             0)
       << read_output(dir / "stderr");
@@ -120,7 +121,8 @@ TEST(OptimizeOut, ControlProblemsGetTheControllerAndTheTarget) {
   const TempDir dir("heli");
   const fs::path file = dir / "heli.json";
   ASSERT_EQ(optbench("optimize --problem helicopter --optimizer pso --budget 200 --seed 4 "
-                     "--target 0.5 --out '" + file.string() + "'",
+                     "--target 0.5 --out '" +
+                         file.string() + "'",
                      dir / "stdout", dir / "stderr"),
             0)
       << read_output(dir / "stderr");

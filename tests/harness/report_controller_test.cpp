@@ -14,12 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/control.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
-#include "optbench/problems/control_report/controller_report.hpp"
+#include "../../control/control.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
+#include "../../problems/control_report/controller_report.hpp"
 #include "tests/support/quiet_suite.hpp"
 #include "tests/support/text_file.hpp"
 
@@ -36,7 +36,8 @@ fs::path source_dir() {
   return dir ? fs::path(dir) : fs::current_path();
 }
 
-json named(const Eigen::MatrixXd& m, const std::string& row_prefix, const std::string& column_prefix) {
+json named(const Eigen::MatrixXd& m, const std::string& row_prefix,
+           const std::string& column_prefix) {
   json rows = json::array(), columns = json::array(), values = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(row_prefix + std::to_string(i));
   for (Eigen::Index j = 0; j < m.cols(); ++j) columns.push_back(column_prefix + std::to_string(j));
@@ -49,14 +50,16 @@ json named(const Eigen::MatrixXd& m, const std::string& row_prefix, const std::s
 }
 
 // A controller block of the continuous closed loop x' = A x + B r, y = C x.
-json block_of(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c, double dt) {
+json block_of(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
+              double dt) {
   const auto zoh = control::c2d_zoh(a, b, dt);
   return {{"format", "optbench-controller/1"},
           {"dt", dt},
-          {"matrices", {{"Phi", named(zoh.Phi, "x", "x")},
-                        {"Gamma", named(zoh.Gamma, "x", "ref_y")},
-                        {"C_cl", named(c, "y", "x")},
-                        {"K", named(Eigen::MatrixXd::Ones(1, 2), "u", "x")}}}};
+          {"matrices",
+           {{"Phi", named(zoh.Phi, "x", "x")},
+            {"Gamma", named(zoh.Gamma, "x", "ref_y")},
+            {"C_cl", named(c, "y", "x")},
+            {"K", named(Eigen::MatrixXd::Ones(1, 2), "u", "x")}}}};
 }
 
 TEST(ControllerStepInfo, FirstOrderLagMatchesTheClosedForm) {
@@ -96,10 +99,11 @@ TEST(ControllerStepInfo, SecondOrderOvershootAndPeakTimeMatchTheClosedForm) {
   const json s = step_info(responses.at(0));
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
   EXPECT_NEAR(s["SteadyStateValue"].get<double>(), 1.0, 1e-9);
-  EXPECT_NEAR(s["Overshoot"].get<double>(), 100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)),
-              0.01);
+  EXPECT_NEAR(s["Overshoot"].get<double>(),
+              100.0 * std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), 0.01);
   EXPECT_NEAR(s["PeakTime"].get<double>(), std::numbers::pi / wd, dt);
-  EXPECT_NEAR(s["Peak"].get<double>(), 1.0 + std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), 1e-4);
+  EXPECT_NEAR(s["Peak"].get<double>(),
+              1.0 + std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), 1e-4);
   EXPECT_NEAR(s["SettlingMax"].get<double>(), s["Peak"].get<double>(), 1e-12);
   EXPECT_GT(s["SettlingTime"].get<double>(), s["PeakTime"].get<double>());
   // The report keeps the block's own metrics when it has them.
@@ -114,16 +118,18 @@ TEST(ControllerStepInfo, SecondOrderOvershootAndPeakTimeMatchTheClosedForm) {
 // A helicopter and a DC-motor lqi-tuning problem, two optimisers, two short runs,
 // in a directory of the running test's own (ctest runs the tests in parallel).
 fs::path run_control_suite() {
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("optbench_report_controller_") +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path dir =
+      fs::temp_directory_path() / (std::string("optbench_report_controller_") +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(dir);
-  const std::string plant = (source_dir() / "models" / "plants" / "dc-motor-position.json").string();
+  const std::string plant =
+      (source_dir() / "models" / "plants" / "dc-motor-position.json").string();
   const Suite suite = parse_suite(json::parse(R"({
     "name": "control-report-test", "master_seed": 3, "runs": 2,
     "budget": {"evaluations": 60},
     "problems": [{"label": "heli", "name": "helicopter", "options": {}},
-                 {"label": "dc", "name": "lqi-tuning", "options": {"plant": ")" + plant + R"("}}],
+                 {"label": "dc", "name": "lqi-tuning", "options": {"plant": ")" +
+                                              plant + R"("}}],
     "optimizers": [{"label": "de", "name": "de"}, {"label": "rs", "name": "random"}]
   })"));
   return testing::run_quiet_suite(suite, dir);
@@ -167,7 +173,8 @@ TEST(ReportController, BestControllersGainsStepMetricsMarginsAndFigure) {
   EXPECT_NE(md.find("| RiseTime | SettlingTime | Overshoot |"), std::string::npos);
   EXPECT_NE(md.find("Weights: exponents z = "), std::string::npos);
   // The helicopter's controller carries loop-at-a-time margins and its G_a.
-  const std::string heli = md.substr(md.find("### heli\n"), md.find("### dc\n") - md.find("### heli\n"));
+  const std::string heli =
+      md.substr(md.find("### heli\n"), md.find("### dc\n") - md.find("### heli\n"));
   EXPECT_NE(heli.find("`G_a` (3 × 3)"), std::string::npos);
   EXPECT_EQ(heli.find("`K_x`"), std::string::npos);  // a column block of K, not repeated
   EXPECT_NE(heli.find("Loop-at-a-time margins"), std::string::npos);
@@ -179,7 +186,8 @@ TEST(ReportController, BestControllersGainsStepMetricsMarginsAndFigure) {
   EXPECT_NE(csv.find(",ref_theta,theta,0,0\n"), std::string::npos);
   if (outcome.figures) {
     EXPECT_TRUE(fs::exists(dir / "figures" / "step_responses_heli.png"));
-    EXPECT_NE(md.find("![step responses heli](figures/step_responses_heli.png)"), std::string::npos);
+    EXPECT_NE(md.find("![step responses heli](figures/step_responses_heli.png)"),
+              std::string::npos);
   } else {
     std::cout << "figures not drawn here: " << outcome.figure_error << "\n";
   }

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench {
 namespace {
@@ -25,30 +25,32 @@ TEST(ReportPenalties, EveryValueAPenaltyIsSaidAndGivesNoTargets) {
   fs::create_directories(dir);
   // A mode x2' = x2 that no input reaches: no weighting has a stabilising
   // LQI design, so every evaluation is the design-failure penalty.
-  const json plant = {
-      {"format", "optbench-lqi-plant/1"},
-      {"states", {"x", "x2"}},
-      {"inputs", {"u"}},
-      {"outputs", {"y"}},
-      {"A", {{-1.0, 0.0}, {0.0, 1.0}}},
-      {"B", {{1.0}, {0.0}}},
-      {"C", {{1.0, 0.0}}},
-      {"tracked", {"y"}},
-      {"weights",
-       {{"groups",
-         {{{"name", "q_x"}, {"states", {"x"}}},
-          {{"name", "q_int"}, {"states", {"int_y"}}},
-          {{"name", "r"}, {"inputs", {"u"}}}}},
-        {"fixed_states", {{"x2", 1.0}}}}},
-      {"experiments",
-       {{"steps", {{{"output", "y"}, {"amplitude", 1.0}}}}, {"duration", 5.0}, {"sample_time", 0.01}}}};
+  const json plant = {{"format", "optbench-lqi-plant/1"},
+                      {"states", {"x", "x2"}},
+                      {"inputs", {"u"}},
+                      {"outputs", {"y"}},
+                      {"A", {{-1.0, 0.0}, {0.0, 1.0}}},
+                      {"B", {{1.0}, {0.0}}},
+                      {"C", {{1.0, 0.0}}},
+                      {"tracked", {"y"}},
+                      {"weights",
+                       {{"groups",
+                         {{{"name", "q_x"}, {"states", {"x"}}},
+                          {{"name", "q_int"}, {"states", {"int_y"}}},
+                          {{"name", "r"}, {"inputs", {"u"}}}}},
+                        {"fixed_states", {{"x2", 1.0}}}}},
+                      {"experiments",
+                       {{"steps", {{{"output", "y"}, {"amplitude", 1.0}}}},
+                        {"duration", 5.0},
+                        {"sample_time", 0.01}}}};
   const fs::path plant_file = dir / "uncontrollable.json";
   std::ofstream(plant_file) << plant.dump();
   json s = json::parse(R"({
     "name": "penalty", "master_seed": 3, "runs": 3, "budget": {"evaluations": 30},
     "optimizers": [{"label": "de", "name": "de", "parameters": {"population": 5}}]
   })");
-  s["problems"] = {{{"label", "bad"}, {"name", "lqi-tuning"}, {"options", {{"plant", plant_file.string()}}}}};
+  s["problems"] = {
+      {{"label", "bad"}, {"name", "lqi-tuning"}, {"options", {{"plant", plant_file.string()}}}}};
   const fs::path out = dir / "results";
   RunnerOptions options;
   options.quiet = true;

@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/suite.hpp"
-#include "optbench/problems/report_sections.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/suite.hpp"
+#include "../../problems/report_sections.hpp"
 #include "tests/support/quiet_suite.hpp"
 #include "tests/support/text_file.hpp"
 
@@ -65,7 +65,8 @@ fs::path run(const std::string& name, const std::string& problems) {
   fs::remove_all(dir);
   const Suite suite = parse_suite(json::parse(R"({
     "name": "report-sections-test", "master_seed": 5, "runs": 2,
-    "budget": {"evaluations": 60}, "problems": )" + problems + R"(,
+    "budget": {"evaluations": 60}, "problems": )" +
+                                              problems + R"(,
     "optimizers": [{"label": "de", "name": "de"}, {"label": "rs", "name": "random"}]})"));
   return testing::run_quiet_suite(suite, dir);
 }
@@ -88,14 +89,15 @@ TEST(ReportSections, ARegisteredSectionAddsItsFieldFileAndMarkdown) {
   const std::string plant =
       (source_dir() / "models" / "plants" / "dc-motor-position.json").string();
   const fs::path dir =
-      run("control", R"([{"label": "dc", "name": "lqi-tuning", "options": {"plant": ")" + plant +
-                         R"("}}])");
+      run("control",
+          R"([{"label": "dc", "name": "lqi-tuning", "options": {"plant": ")" + plant + R"("}}])");
   ReportOptions options;
   options.plots = false;
   write_report(dir, options);
   const json s = json::parse(read_text(dir / "stats.json"));
   for (const auto& o : s["problems"][0]["optimizers"]) {
-    EXPECT_EQ(o["best_design"]["outcome-test"]["outcome"], o["best_design"]["description"]["outcome"]);
+    EXPECT_EQ(o["best_design"]["outcome-test"]["outcome"],
+              o["best_design"]["description"]["outcome"]);
     EXPECT_TRUE(o["best_design"].contains("controller"));  // the built-in section still runs
   }
   const std::string csv = read_text(dir / "outcomes.csv");
@@ -111,8 +113,9 @@ TEST(ReportSections, ARegisteredSectionAddsItsFieldFileAndMarkdown) {
 
 TEST(ReportSections, ASectionWithNothingToSayRemovesItsStaleFile) {
   if (report_sections().back().name != "outcome-test") register_report_section(outcome_section());
-  const fs::path dir =
-      run("bbob", R"([{"label": "f1", "name": "bbob", "options": {"function": 1, "instance": 1, "dimension": 2}}])");
+  const fs::path dir = run(
+      "bbob",
+      R"([{"label": "f1", "name": "bbob", "options": {"function": 1, "instance": 1, "dimension": 2}}])");
   std::ofstream(dir / "outcomes.csv") << "stale\n";
   std::ofstream(dir / "step_responses.csv") << "stale\n";
   ReportOptions options;

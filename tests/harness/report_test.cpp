@@ -14,12 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/stats.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/quiet_suite.hpp"
 #include "tests/support/text_file.hpp"
 
@@ -45,7 +45,8 @@ fs::path run_small_suite(const std::string& name, int runs = 2) {
   const fs::path dir = fs::temp_directory_path() / ("optbench_report_test_" + name);
   fs::remove_all(dir);
   const Suite suite = parse_suite(json::parse(R"({
-    "name": "report-test", "master_seed": 11, "runs": )" + std::to_string(runs) + R"(,
+    "name": "report-test", "master_seed": 11, "runs": )" +
+                                              std::to_string(runs) + R"(,
     "budget": {"evaluations_per_dimension": 150},
     "target_precisions": [100, 1, 0.01],
     "problems": [{"label": "f1", "name": "bbob", "options": {"function": 1, "instance": 1, "dimension": 2}},
@@ -83,7 +84,7 @@ TEST(ReportLoad, ReadsExactlyTheExpectedFilesAndNamesTheOthers) {
   fs::create_directories(folder / "old");
   fs::copy_file(first, folder / "old" / "run-0000.json");
   fs::copy_file(first, run_file_path(dir, "f1", "de", 5));  // index beyond "runs"
-  fs::create_directories(dir / "runs" / "f1" / "cmaes");     // optimiser not in the suite
+  fs::create_directories(dir / "runs" / "f1" / "cmaes");    // optimiser not in the suite
   fs::copy_file(first, dir / "runs" / "f1" / "cmaes" / "run-0000.json");
   // Another experiment's record in an expected place: checked like --resume.
   json other = json::parse(read_text(run_file_path(dir, "f8", "pso", 1)));
@@ -131,7 +132,8 @@ TEST(ReportCsv, PrecisionColumnsAndShortestRoundTripNumbers) {
   const std::size_t c_dim = column("dimension"), c_fun = column("function"),
                     c_inst = column("instance"), c_fopt = column("f_opt"),
                     c_prec = column("precision"), c_best = column("best_value"),
-                    c_problem = column("problem"), c_opt = column("optimizer"), c_run = column("run");
+                    c_problem = column("problem"), c_opt = column("optimizer"),
+                    c_run = column("run");
   std::string line;
   int rows = 0;
   while (std::getline(runs, line)) {
@@ -140,8 +142,8 @@ TEST(ReportCsv, PrecisionColumnsAndShortestRoundTripNumbers) {
     EXPECT_EQ(cells[c_dim], "2");
     EXPECT_EQ(cells[c_inst], "1");
     EXPECT_EQ(cells[c_fun], cells[c_problem] == "f1" ? "1" : "8");
-    const auto record =
-        read_run_record(run_file_path(dir, cells[c_problem], cells[c_opt], std::stoi(cells[c_run])));
+    const auto record = read_run_record(
+        run_file_path(dir, cells[c_problem], cells[c_opt], std::stoi(cells[c_run])));
     ASSERT_TRUE(record);
     // Shortest round trip, parsed locale-free: the same double, bit for bit.
     double best = 0, fopt = 0, precision = 0;
@@ -205,7 +207,7 @@ TEST(ReportStats, AggregatedEcdfErtAndFixedBudget) {
   ASSERT_EQ(vb.size(), xs.size());
   for (std::size_t k = 1; k < vb.size(); ++k) EXPECT_GE(vb[k], vb[k - 1]);
   EXPECT_LE(vb.back(), 1.0);
-  EXPECT_GT(vb.back(), 0.0);  // f1 at 1e2 is reached at the first evaluation
+  EXPECT_GT(vb.back(), 0.0);       // f1 at 1e2 is reached at the first evaluation
   ASSERT_EQ(d["ert"].size(), 4u);  // 2 functions x 2 optimisers
   for (const auto& row : d["ert"])
     for (const auto& t : row["targets"]) {
@@ -252,14 +254,24 @@ TEST(FriedmanTies, TieCorrectedAsRAndScipy) {
   // R: friedman.test(matrix(c(1,2,3, 2,1,3, 1,1,3, 3,3,1, 1,2,2, 2,3,1), 6, byrow = TRUE))
   // statistic 12 sum (R_j - n(k+1)/2)^2 / (n k (k+1) - sum(t^3 - t)/(k-1)), here
   // evaluated in that form: 1.2380952380952381; uncorrected 1.0833333333333333.
-  const auto f = stats::friedman({{1, 2, 3}, {2, 1, 3}, {1, 1, 3}, {3, 3, 1}, {1, 2, 2}, {2, 3, 1}});
+  const auto f =
+      stats::friedman({{1, 2, 3}, {2, 1, 3}, {1, 1, 3}, {3, 3, 1}, {1, 2, 2}, {2, 3, 1}});
   EXPECT_NEAR(f.chi_square, 1.2380952380952381, 1e-12);
   EXPECT_NEAR(f.chi_square_uncorrected, 1.0833333333333333, 1e-12);
   EXPECT_NEAR(f.tie_correction, 1.0 - 18.0 / (6 * 3 * 8), 1e-15);  // three tied pairs
-  EXPECT_FALSE(f.warning.empty());  // 6 problems: too few
+  EXPECT_FALSE(f.warning.empty());                                 // 6 problems: too few
   // Without ties nothing changes (Demšar's example keeps 9.28 above).
-  const auto g = stats::friedman({{1, 2, 3}, {1, 2, 3}, {1, 3, 2}, {2, 1, 3}, {1, 2, 3}, {1, 2, 3},
-                                  {1, 2, 3}, {3, 1, 2}, {1, 2, 3}, {1, 2, 3}, {2, 1, 3}});
+  const auto g = stats::friedman({{1, 2, 3},
+                                  {1, 2, 3},
+                                  {1, 3, 2},
+                                  {2, 1, 3},
+                                  {1, 2, 3},
+                                  {1, 2, 3},
+                                  {1, 2, 3},
+                                  {3, 1, 2},
+                                  {1, 2, 3},
+                                  {1, 2, 3},
+                                  {2, 1, 3}});
   EXPECT_DOUBLE_EQ(g.chi_square, g.chi_square_uncorrected);
   EXPECT_TRUE(g.warning.empty());  // 11 problems
 }

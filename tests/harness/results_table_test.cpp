@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "optbench/harness/results_table.hpp"
+#include "../../harness/results_table.hpp"
 
 namespace optbench {
 namespace {
@@ -48,11 +48,24 @@ TEST(ResultsTable, RunsHaveTheExportColumnsAndTheProblemsFacts) {
   ASSERT_TRUE(facts["f8"].f_opt);
   const double f_opt = *facts["f8"].f_opt;
   const ResultsTable t = runs_table({record("f8", "bbob")}, facts);
-  const std::vector<std::string> expected{
-      "run_id",      "problem",    "problem_name", "dimension",   "function",
-      "instance",    "optimizer",  "optimizer_name", "run",       "seed",
-      "best_value",  "f_opt",      "precision",    "evaluations", "iterations",
-      "stop_reason", "failed_evaluations", "wall_seconds"};
+  const std::vector<std::string> expected{"run_id",
+                                          "problem",
+                                          "problem_name",
+                                          "dimension",
+                                          "function",
+                                          "instance",
+                                          "optimizer",
+                                          "optimizer_name",
+                                          "run",
+                                          "seed",
+                                          "best_value",
+                                          "f_opt",
+                                          "precision",
+                                          "evaluations",
+                                          "iterations",
+                                          "stop_reason",
+                                          "failed_evaluations",
+                                          "wall_seconds"};
   EXPECT_EQ(t.columns, expected);
   ASSERT_EQ(t.rows.size(), 1u);
   const auto& row = t.rows[0];

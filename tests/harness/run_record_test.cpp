@@ -16,12 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/problem.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/problem.hpp"
+#include "../../harness/job_list.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench {
 namespace {
@@ -41,8 +41,7 @@ class DescribedProblem final : public Problem {
   [[nodiscard]] double evaluate(const VectorRef& x) const override { return x.squaredNorm(); }
   [[nodiscard]] json describe(const VectorRef& x) const override {
     switch (kind_) {
-      case Kind::controller:
-        return {{"outcome", "ok"}, {"K", {{x(0), x(1)}}}, {"f", evaluate(x)}};
+      case Kind::controller: return {{"outcome", "ok"}, {"K", {{x(0), x(1)}}}, {"f", evaluate(x)}};
       case Kind::plain: return {{"f", evaluate(x)}};  // no outcome: not a design
       case Kind::throws: throw std::runtime_error("cannot describe");
     }
@@ -177,8 +176,8 @@ TEST(RunRecord, InconsistentOrUnknownResultFieldsAreRejected) {
     EXPECT_NE(std::string(e.what()).find("tired"), std::string::npos) << e.what();
   }
   EXPECT_THROW(stop_reason_from_string("observers"), std::runtime_error);
-  for (StopReason s : {StopReason::budget, StopReason::iterations, StopReason::target,
-                       StopReason::observer})
+  for (StopReason s :
+       {StopReason::budget, StopReason::iterations, StopReason::target, StopReason::observer})
     EXPECT_EQ(stop_reason_from_string(to_string(s)), s);
 }
 

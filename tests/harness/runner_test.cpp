@@ -14,13 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/atomic_file.hpp"
+#include "../../harness/convergence.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/run_files.hpp"
 
 namespace optbench {
@@ -203,7 +203,7 @@ TEST(Convergence, ImprovementsAndLogSpacedCheckpoints) {
   recorder.on_finish(result);
   // Checkpoints ceil(10^(k/10)): 1 2 3 4 6 7 8 10 13 16 20 26 32 40 51 64 80 100;
   // plus the improvement at 5 and the last evaluation 120.
-  const std::vector<std::int64_t> expected{1,  2,  3,  4,  5,  6,  7,  8,  10, 13,
+  const std::vector<std::int64_t> expected{1,  2,  3,  4,  5,  6,  7,  8,  10,  13,
                                            16, 20, 26, 32, 40, 51, 64, 80, 100, 120};
   EXPECT_EQ(recorder.trace().evaluations, expected);
   EXPECT_EQ(recorder.trace().best[3], 9.0);

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "optbench/harness/stats.hpp"
+#include "../../harness/stats.hpp"
 
 namespace optbench::stats {
 namespace {
@@ -29,8 +29,8 @@ TEST(Summary, QuartilesFollowRType7) {
 TEST(Ert, CocoDefinition) {
   // Runs: hits at 100 and 300, two failures using 1000 each:
   // ERT = (100 + 300 + 1000 + 1000) / 2 = 1200 (Hansen et al. 2009, RR-6828, sec. 2.3).
-  const auto e = expected_running_time(1e-8, {100, std::nullopt, 300, std::nullopt},
-                                       {100, 1000, 300, 1000});
+  const auto e =
+      expected_running_time(1e-8, {100, std::nullopt, 300, std::nullopt}, {100, 1000, 300, 1000});
   EXPECT_EQ(e.successes, 2u);
   EXPECT_DOUBLE_EQ(e.success_rate, 0.5);
   EXPECT_DOUBLE_EQ(e.ert, 1200.0);
@@ -71,7 +71,8 @@ TEST(MannWhitney, PublishedCriticalValues) {
   // the standard table (e.g. Siegel & Castellan, "Nonparametric Statistics",
   // 2nd ed., 1988, Table J; Milton, JASA 59:925-934, 1964): reject iff
   // U <= c, so P(U <= c) <= 0.025 < P(U <= c + 1).
-  const std::vector<std::pair<int, int>> table{{5, 2}, {6, 5}, {7, 8}, {8, 13}, {10, 23}, {20, 127}};
+  const std::vector<std::pair<int, int>> table{{5, 2},  {6, 5},   {7, 8},
+                                               {8, 13}, {10, 23}, {20, 127}};
   for (auto [n, c] : table) {
     EXPECT_LE(mann_whitney_exact_cdf(n, n, c), 0.025) << n;
     EXPECT_GT(mann_whitney_exact_cdf(n, n, c + 1), 0.025) << n;
@@ -164,8 +165,8 @@ TEST(Friedman, DemsarWorkedExample) {
   // ranks, so any 14 rankings with rank sums 44, 28, 40.5, 27.5 reproduce it;
   // these were found by a random search (one row with a tie, as the .5 needs).
   const std::vector<std::vector<double>> ranks{
-      {3, 1, 4, 2}, {2, 3, 4, 1}, {1, 4, 2, 3}, {4, 1, 2, 3}, {3, 1, 2, 4},
-      {3, 2, 4, 1}, {4, 2, 3, 1}, {3, 4, 1, 2}, {3, 1, 4, 2}, {4, 1, 3, 2},
+      {3, 1, 4, 2}, {2, 3, 4, 1}, {1, 4, 2, 3}, {4, 1, 2, 3},    {3, 1, 2, 4},
+      {3, 2, 4, 1}, {4, 2, 3, 1}, {3, 4, 1, 2}, {3, 1, 4, 2},    {4, 1, 3, 2},
       {2, 3, 4, 1}, {4, 1, 3, 2}, {4, 1, 3, 2}, {4, 3, 1.5, 1.5}};
   const auto f = friedman(ranks);
   EXPECT_NEAR(f.average_ranks[0], 3.143, 5e-4);
@@ -193,8 +194,8 @@ TEST(Friedman, DemsarWorkedExample) {
   EXPECT_DOUBLE_EQ(f.p[3], 1.0);
   // Holm over 3 comparisons: the smallest p is multiplied by 3.
   const double smallest = std::min({f.p[0], f.p[1], f.p[2]});
-  EXPECT_NEAR(*std::min_element(f.p_holm.begin(), f.p_holm.begin() + 3), std::min(1.0, 3 * smallest),
-              1e-15);
+  EXPECT_NEAR(*std::min_element(f.p_holm.begin(), f.p_holm.begin() + 3),
+              std::min(1.0, 3 * smallest), 1e-15);
 }
 
 TEST(Friedman, IdenticalTreatmentsGivePOne) {

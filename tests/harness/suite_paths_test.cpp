@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/job_list.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/job_list.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench {
 namespace {
@@ -31,14 +31,14 @@ fs::path fresh_folder(const std::string& name) {
 
 // A one-problem helicopter suite file at `file` whose model option is `model`.
 void write_suite(const fs::path& file, const std::string& model) {
-  const json suite{{"name", "paths"},
-                   {"master_seed", 1},
-                   {"runs", 1},
-                   {"budget", {{"evaluations", 20}}},
-                   {"problems", json::array({{{"label", "h"},
-                                              {"name", "helicopter"},
-                                              {"options", {{"model", model}}}}})},
-                   {"optimizers", json::array({{{"label", "de"}, {"name", "de"}}})}};
+  const json suite{
+      {"name", "paths"},
+      {"master_seed", 1},
+      {"runs", 1},
+      {"budget", {{"evaluations", 20}}},
+      {"problems",
+       json::array({{{"label", "h"}, {"name", "helicopter"}, {"options", {{"model", model}}}}})},
+      {"optimizers", json::array({{{"label", "de"}, {"name", "de"}}})}};
   std::ofstream(file) << suite.dump(2);
 }
 
@@ -52,8 +52,8 @@ TEST(SuitePaths, RelativeModelPathResolvesAgainstTheSuiteFolder) {
   ASSERT_EQ(suite.problems.size(), 1u);
   EXPECT_EQ(suite.problems[0].options.at("model"), "models/r50.json");  // recorded as written
   ASSERT_NE(suite.problems[0].instance, nullptr);
-  const json details = suite.problems[0].instance->describe(
-      Vector::Zero(suite.problems[0].instance->dimension()));
+  const json details =
+      suite.problems[0].instance->describe(Vector::Zero(suite.problems[0].instance->dimension()));
   EXPECT_EQ(fs::path(details.at("model").at("file").get<std::string>()),
             dir / "models" / "r50.json");
 }
@@ -71,8 +71,8 @@ TEST(SuitePaths, PathRelativeToTheWorkingDirectoryStillLoads) {
   write_suite(suites / "suite.json", from_cwd);
   const Suite suite = load_suite_file(suites / "suite.json");
   ASSERT_NE(suite.problems[0].instance, nullptr);
-  const json details = suite.problems[0].instance->describe(
-      Vector::Zero(suite.problems[0].instance->dimension()));
+  const json details =
+      suite.problems[0].instance->describe(Vector::Zero(suite.problems[0].instance->dimension()));
   EXPECT_EQ(fs::path(details.at("model").at("file").get<std::string>()), fs::path(from_cwd));
 }
 

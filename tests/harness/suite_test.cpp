@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/errors.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench {
 namespace {
@@ -122,9 +122,7 @@ TEST(Suite, Labels) {
 TEST(Suite, Files) {
   const auto dir = std::filesystem::temp_directory_path() / "optbench_suite_test";
   std::filesystem::create_directories(dir);
-  {
-    std::ofstream(dir / "broken.json") << "{\"name\": \"x\",";
-  }
+  { std::ofstream(dir / "broken.json") << "{\"name\": \"x\","; }
   try {
     (void)load_suite_file(dir / "broken.json");
     ADD_FAILURE() << "accepted broken JSON";
@@ -142,7 +140,8 @@ TEST(Suite, ShippedSuitesAreValidOrWaitForTheirProblem) {
   const char* source = std::getenv("OPTBENCH_SOURCE_DIR");
   ASSERT_NE(source, nullptr);
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(source) / "suites")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(source) / "suites")) {
     if (entry.path().extension() != ".json") continue;
     ++checked;
     try {

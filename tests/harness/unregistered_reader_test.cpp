@@ -13,11 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/json_io.hpp"
-#include "optbench/harness/report.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../harness/atomic_file.hpp"
+#include "../../harness/json_io.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/quiet_suite.hpp"
 
 namespace optbench {
@@ -29,8 +29,8 @@ using nlohmann::json;
 std::string text_of(const fs::path& path) { return read_text_file("test file", path); }
 
 int optbench_cli(const std::string& args, const fs::path& out) {
-  const std::string command = "'" + std::string(OPTBENCH_BIN) + "' " + args + " > '" +
-                              out.string() + "' 2>&1";
+  const std::string command =
+      "'" + std::string(OPTBENCH_BIN) + "' " + args + " > '" + out.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }

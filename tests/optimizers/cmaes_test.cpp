@@ -7,13 +7,13 @@
 #include <limits>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 #include "tests/support/evaluation_log.hpp"
 
 namespace optbench {
@@ -39,7 +39,7 @@ Outcome run(const std::string& optimizer, const nlohmann::json& params, const st
 }
 
 constexpr int kD = 10;
-constexpr std::int64_t kBudget = 10000 * kD;  // 10^4 D, the bar of Hansen 2009
+constexpr std::int64_t kBudget = 10000 * kD;    // 10^4 D, the bar of Hansen 2009
 constexpr std::int64_t kLambdaDefault = 4 + 6;  // 4 + floor(3 ln 10)
 
 TEST(Cmaes, SolvesClassicSphereAndRosenbrockAt10D) {
@@ -68,8 +68,8 @@ TEST(Cmaes, SolvesBbobSphereEllipsoidRosenbrockOnEveryInstanceTried) {
 // The rotated ellipsoid (f10) needs the full covariance matrix: a method
 // without it would not get within 1e-8 at this budget.
 TEST(Cmaes, SolvesRotatedEllipsoid) {
-  const auto o = run("cmaes", {}, "bbob", {{"function", 10}, {"instance", 1}, {"dimension", kD}},
-                     kBudget, 3);
+  const auto o =
+      run("cmaes", {}, "bbob", {{"function", 10}, {"instance", 1}, {"dimension", kD}}, kBudget, 3);
   EXPECT_GT(o.hit, 0) << o.result.best_value;
 }
 
@@ -170,8 +170,10 @@ TEST(RandomSearch, BatchesBoxAndBaselineQuality) {
   ASSERT_FALSE(o.per_iteration.empty());
   for (std::size_t i = 0; i + 1 < o.per_iteration.size(); ++i) EXPECT_EQ(o.per_iteration[i], 64);
   EXPECT_LT(o.result.best_value, 20.0);  // box [-100, 100]^2: E[best] ~ 4e4 / (pi N) ~ 1.3
-  const double random10 = run("random", {}, "sphere", {{"dimension", kD}}, 20000, 2).result.best_value;
-  const double cmaes10 = run("cmaes", {}, "sphere", {{"dimension", kD}}, 20000, 2).result.best_value;
+  const double random10 =
+      run("random", {}, "sphere", {{"dimension", kD}}, 20000, 2).result.best_value;
+  const double cmaes10 =
+      run("cmaes", {}, "sphere", {{"dimension", kD}}, 20000, 2).result.best_value;
   EXPECT_GT(random10, 1e3);
   EXPECT_LT(cmaes10, 1e-8);
 }

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/reliability/fault_injection_problem.hpp"
 #include "tests/support/checked_run.hpp"
 
@@ -53,8 +53,8 @@ std::vector<std::string> registered_names() {
   return names;
 }
 
-using testing::LoggedRun;
 using testing::checked_run;
+using testing::LoggedRun;
 
 class OptimizerContract : public ::testing::TestWithParam<std::string> {};
 

@@ -16,12 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/common.hpp"
-#include "optbench/optimizers/de/pbest.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/common.hpp"
+#include "../../optimizers/de/pbest.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 #include "tests/support/checked_run.hpp"
 
 namespace optbench {
@@ -148,8 +148,8 @@ TEST(DeFamily, BinomialCrossoverMatchesThePlainLoop) {
                             ? midpoint_repair(v(j), x(j), box.lower(j), box.upper(j))
                             : x(j);
         }
-        binomial_crossover(x.data(), d, jrand, cr, box, blocked,
-                           [&](Eigen::Index j) { return v(j); }, got.data());
+        binomial_crossover(
+            x.data(), d, jrand, cr, box, blocked, [&](Eigen::Index j) { return v(j); }, got.data());
         EXPECT_EQ(got, expected) << "d " << d << " jrand " << jrand << " cr " << cr;
         EXPECT_EQ(plain.next_u64(), blocked.next_u64()) << "d " << d << " cr " << cr;
       }
@@ -184,8 +184,8 @@ TEST(DeFamily, TanPiMatchesTheCLibrary) {
   for (int k = -50000; k <= 50000; ++k) {
     const double t = 0.5 * k / 50000.0;
     const double a = std::abs(t);
-    const double expected = a <= 0.25 ? std::tan(kPi * t)
-                                      : std::copysign(1.0 / std::tan(kPi * (0.5 - a)), t);
+    const double expected =
+        a <= 0.25 ? std::tan(kPi * t) : std::copysign(1.0 / std::tan(kPi * (0.5 - a)), t);
     if (k == 50000 || k == -50000) continue;  // 1 / tan(0)
     EXPECT_NEAR(tan_pi(t), expected, 4e-15 * std::abs(expected)) << t;
     EXPECT_EQ(tan_pi(-t), -tan_pi(t)) << t;
@@ -216,8 +216,9 @@ TEST(DeFamily, JdePopulationHalvesAtEqualSharesOfTheBudget) {
 
 TEST(DeFamily, ParametersAreValidated) {
   EXPECT_THROW((void)optimizer_registry().make("lshade", {{"population", 3}}), ConfigError);
-  EXPECT_THROW((void)optimizer_registry().make("lshade", {{"population", 10}, {"min_population", 20}}),
-               ConfigError);
+  EXPECT_THROW(
+      (void)optimizer_registry().make("lshade", {{"population", 10}, {"min_population", 20}}),
+      ConfigError);
   EXPECT_THROW((void)optimizer_registry().make("lshade", {{"memory", 0}}), ConfigError);
   EXPECT_THROW((void)optimizer_registry().make("jade", {{"population", 3}}), ConfigError);
   EXPECT_THROW((void)optimizer_registry().make("jde", {{"tau1", 1.5}}), ConfigError);

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 
 namespace optbench {
 namespace {
@@ -42,9 +42,9 @@ constexpr std::int64_t kDefaultsBudget = 200000;
 // Medians: de 2.4e-60 (paper preset: 129; pagmo2 `de` rand/1/exp: 1.2e-56).
 TEST(Defaults, DeSolvesSphere30WithTwentyVectors) {
   for (double f : finals("de", {}, "sphere", 30, kDefaultsBudget, 5)) EXPECT_LT(f, 1e-40);
-  EXPECT_GT(
-    median(finals("de", {{"preset", "ma2017"}, {"population", 20}}, "sphere", 30, kDefaultsBudget, 3)),
-    1.0);
+  EXPECT_GT(median(finals("de", {{"preset", "ma2017"}, {"population", 20}}, "sphere", 30,
+                          kDefaultsBudget, 3)),
+            1.0);
 }
 
 // Medians: ga 3.4e-7 (paper preset: 16; pagmo2 `sga` with the paper's settings: 0.61).
@@ -63,7 +63,7 @@ TEST(Defaults, PsoSolvesSphere30) {
 TEST(Defaults, PsoRingBeatsGbestOnRastrigin30) {
   const double ring = median(finals("pso", {}, "rastrigin", 30, kDefaultsBudget, 7));
   const double gbest =
-    median(finals("pso", {{"preset", "ma2017"}}, "rastrigin", 30, kDefaultsBudget, 7));
+      median(finals("pso", {{"preset", "ma2017"}}, "rastrigin", 30, kDefaultsBudget, 7));
   EXPECT_LT(ring, 55.0);
   EXPECT_LT(ring, gbest);
 }
@@ -89,8 +89,9 @@ TEST(Defaults, PaperPresetsRecordTheEarlierSettings) {
       optimizer_registry().make("ga", {{"preset", "ma2017"}, {"eta_c", 2.0}})->parameters();
   EXPECT_EQ(ga_given.at("eta_c"), 2.0);
   EXPECT_EQ(ga_given.at("crossover"), 0.8);
-  const auto de_given =
-      optimizer_registry().make("de", {{"preset", "ma2017"}, {"strategy", "best1bin"}})->parameters();
+  const auto de_given = optimizer_registry()
+                            .make("de", {{"preset", "ma2017"}, {"strategy", "best1bin"}})
+                            ->parameters();
   EXPECT_EQ(de_given.at("strategy"), "best1bin");
   EXPECT_EQ(de_given.at("F"), 0.5);
 }

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/observer.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/observer.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 
 namespace optbench {
 namespace {

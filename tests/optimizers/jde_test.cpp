@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/support/evaluation_log.hpp"
 
 namespace optbench {
@@ -30,8 +30,7 @@ class Flat final : public Problem {
 TEST(Jde, RestartsAConvergedPopulation) {
   const Flat flat;
   for (const std::string restarts : {"on", "off"}) {
-    const auto opt =
-        optimizer_registry().make("jde", {{"population", 10}, {"restarts", restarts}});
+    const auto opt = optimizer_registry().make("jde", {{"population", 10}, {"restarts", restarts}});
     const auto o = testing::logged_run(*opt, flat, 400, 5);
     EXPECT_TRUE(o.log.inside) << restarts;
     EXPECT_EQ(o.result.evaluations, 400) << restarts;

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 #include "tests/support/checked_run.hpp"
 
 namespace optbench {
@@ -46,9 +46,9 @@ const SphereClaim kSphere10[] = {
 TEST(Convergence, SolvesSphere10OnEverySeed) {
   for (const SphereClaim& c : kSphere10)
     for (auto seed : kSeeds)
-      EXPECT_LT(best_after(c.optimizer, nlohmann::json::parse(c.params), "sphere", 10, c.budget,
-                           seed),
-                c.precision)
+      EXPECT_LT(
+          best_after(c.optimizer, nlohmann::json::parse(c.params), "sphere", 10, c.budget, seed),
+          c.precision)
           << c.optimizer << " " << c.params << " seed " << seed;
 }
 
@@ -68,7 +68,8 @@ TEST(Convergence, AbcSolvesRastrigin10OnMostSeeds) {
 
 TEST(Convergence, BudgetsAreExactForOddBudgets) {
   for (const auto& entry : optimizer_registry().entries())
-    for (std::int64_t budget : {1, 7, 99, 1001}) (void)best_after(entry.name, {}, "griewank", 3, budget, 9);
+    for (std::int64_t budget : {1, 7, 99, 1001})
+      (void)best_after(entry.name, {}, "griewank", 3, budget, 9);
 }
 
 TEST(Convergence, SameSeedSameResultDifferentSeedDifferentResult) {

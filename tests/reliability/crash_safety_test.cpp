@@ -18,11 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/rng.hpp"
-#include "optbench/harness/atomic_file.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../core/rng.hpp"
+#include "../../harness/atomic_file.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 #include "tests/support/text_file.hpp"
 
 namespace optbench::reliability {
@@ -118,10 +118,9 @@ TEST(CrashSafety, KilledAndResumedSuiteEqualsUninterruptedRun) {
 
   const fs::path reference = root / "reference";
   const auto start = Clock::now();
-  const int ref_status =
-      wait_status(spawn({"run", suite.string(), "--out", reference.string(), "--threads", "1",
-                         "--quiet"},
-                        root / "reference.log"));
+  const int ref_status = wait_status(
+      spawn({"run", suite.string(), "--out", reference.string(), "--threads", "1", "--quiet"},
+            root / "reference.log"));
   const double reference_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   ASSERT_TRUE(WIFEXITED(ref_status) && WEXITSTATUS(ref_status) == 0)
       << read_text(root / "reference.log");
@@ -135,9 +134,9 @@ TEST(CrashSafety, KilledAndResumedSuiteEqualsUninterruptedRun) {
   int kills_landed = 0;
   for (int attempt = 0; attempt < 5; ++attempt) {
     const double delay = rng.uniform(0.02, 0.6) * reference_seconds;
-    const pid_t pid = spawn({"run", suite.string(), "--out", resumed.string(), "--threads", "2",
-                             "--quiet", "--resume"},
-                            root / "resumed.log");
+    const pid_t pid = spawn(
+        {"run", suite.string(), "--out", resumed.string(), "--threads", "2", "--quiet", "--resume"},
+        root / "resumed.log");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(pid, SIGKILL);
     const int status = wait_status(pid);

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "optbench/core/problem.hpp"
-#include "optbench/core/rng.hpp"
+#include "../../core/problem.hpp"
+#include "../../core/rng.hpp"
 
 namespace optbench::reliability {
 
@@ -53,10 +53,12 @@ class FaultInjectionProblem final : public Problem {
 
   [[nodiscard]] Fault fault_for(const VectorRef& x) const {
     double u = candidate_hash(x);
-    const std::pair<double, Fault> table[] = {
-        {rates_.throw_std, Fault::throw_std}, {rates_.throw_other, Fault::throw_other},
-        {rates_.nan, Fault::nan},             {rates_.plus_inf, Fault::plus_inf},
-        {rates_.minus_inf, Fault::minus_inf}, {rates_.sleep, Fault::sleep}};
+    const std::pair<double, Fault> table[] = {{rates_.throw_std, Fault::throw_std},
+                                              {rates_.throw_other, Fault::throw_other},
+                                              {rates_.nan, Fault::nan},
+                                              {rates_.plus_inf, Fault::plus_inf},
+                                              {rates_.minus_inf, Fault::minus_inf},
+                                              {rates_.sleep, Fault::sleep}};
     for (const auto& [rate, fault] : table) {
       if (u < rate) return fault;
       u -= rate;

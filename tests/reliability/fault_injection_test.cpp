@@ -4,17 +4,17 @@
 // statistics.
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <tbb/global_control.h>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/harness/run_record.hpp"
-#include "optbench/harness/stats.hpp"
-#include "optbench/optimizers/registry.hpp"
+#include "../../core/evaluator.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../harness/convergence.hpp"
+#include "../../harness/run_record.hpp"
+#include "../../harness/stats.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/reliability/fault_injection_problem.hpp"
 
 namespace optbench::reliability {

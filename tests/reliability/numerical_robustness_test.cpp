@@ -16,10 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/control/control.hpp"
-#include "optbench/problems/helicopter/model.hpp"
+#include "../../control/control.hpp"
+#include "../../core/errors.hpp"
+#include "../../core/rng.hpp"
+#include "../../problems/helicopter/model.hpp"
 
 namespace optbench::reliability {
 namespace {
@@ -34,8 +34,8 @@ struct InnerPlant {
 };
 
 InnerPlant inner_plant(const heli::Model& model) {
-  const int states[] = {heli::theta, heli::phi, heli::q, heli::p, heli::a_s, heli::b_s, heli::r,
-                        heli::psi};
+  const int states[] = {heli::theta, heli::phi, heli::q, heli::p,
+                        heli::a_s,   heli::b_s, heli::r, heli::psi};
   const int inputs[] = {heli::lat, heli::lon, heli::ped};
   const auto a = model.a_matrix();
   const auto b = model.b_matrix();
@@ -194,7 +194,8 @@ TEST(RiccatiRobustness, IllConditionedModels) {
       v *= std::pow(10.0, rng.uniform(-6.0, 6.0));
       if (rng.uniform() < 0.2) v = -v;
     }
-    tally.run("random model " + std::to_string(k), [&] { return inner_lqi_ok(inner_plant(model), z); });
+    tally.run("random model " + std::to_string(k),
+              [&] { return inner_lqi_ok(inner_plant(model), z); });
   }
   for (double scale : {1e-8, 1e-4, 1e4, 1e8}) {
     heli::Model model = heli::mettler_r50();
@@ -232,10 +233,9 @@ TEST(RiccatiRobustness, KalmanGainOverRhoDecades) {
   for (int decade = -30; decade <= 30; decade += 2) {
     const double rho = std::pow(10.0, decade);
     tally.run("rho 1e" + std::to_string(decade), [&] {
-      const auto est = control::kalman_gain(plant.A, plant.C, plant.B,
-                                            rho * Matrix::Identity(3, 3), Matrix::Identity(3, 3));
-      return est.L.allFinite() &&
-             control::max_real_eigenvalue(plant.A - est.L * plant.C) < 0.0;
+      const auto est = control::kalman_gain(plant.A, plant.C, plant.B, rho * Matrix::Identity(3, 3),
+                                            Matrix::Identity(3, 3));
+      return est.L.allFinite() && control::max_real_eigenvalue(plant.A - est.L * plant.C) < 0.0;
     });
   }
   tally.print("Kalman gain, rho = 1e-30..1e30");

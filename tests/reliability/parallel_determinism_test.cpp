@@ -7,13 +7,13 @@
 
 #include <chrono>
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/harness/convergence.hpp"
-#include "optbench/optimizers/registry.hpp"
+#include "../../core/evaluator.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../harness/convergence.hpp"
+#include "../../optimizers/registry.hpp"
 #include "tests/reliability/fault_injection_problem.hpp"
 
 namespace optbench::reliability {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../optimizers/registry.hpp"
+#include "../../problems/registry.hpp"
 #include "tests/support/evaluation_log.hpp"
 
 namespace optbench::testing {
@@ -30,8 +30,7 @@ inline LoggedRun checked_run(const Optimizer& optimizer, const Problem& problem,
 inline LoggedRun checked_run(const std::string& optimizer, const nlohmann::json& params,
                              const Problem& problem, std::int64_t budget, std::uint64_t seed,
                              int threads = 1) {
-  return checked_run(*optimizer_registry().make(optimizer, params), problem, budget, seed,
-                     threads);
+  return checked_run(*optimizer_registry().make(optimizer, params), problem, budget, seed, threads);
 }
 
 // The best value of a checked run on the registered problem `problem` in

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "optbench/core/errors.hpp"
+#include "../../core/errors.hpp"
 
 namespace optbench::testing {
 

@@ -117,7 +117,8 @@ inline void assign(nlohmann::json& root, const std::string& path, nlohmann::json
     if (end == std::string::npos) break;
     if (path[end] == '(') {
       const std::size_t close = path.find(')', end);
-      const auto index = static_cast<std::size_t>(std::stoul(path.substr(end + 1, close - end - 1)));
+      const auto index =
+          static_cast<std::size_t>(std::stoul(path.substr(end + 1, close - end - 1)));
       if (!node->is_array()) *node = nlohmann::json::array();
       while (node->size() < index) node->push_back(nlohmann::json::object());
       node = &(*node)[index - 1];
@@ -160,9 +161,8 @@ inline nlohmann::json matlab_export_content(const std::string& text) {
   for (const auto& [key, v] : ctrl.items()) {
     if (key == "names") continue;
     if (names.contains(key)) {
-      out["matrices"][key] = {{"rows", names[key]["rows"]},
-                              {"columns", names[key]["columns"]},
-                              {"values", v}};
+      out["matrices"][key] = {
+          {"rows", names[key]["rows"]}, {"columns", names[key]["columns"]}, {"values", v}};
       continue;
     }
     // Bracketed numbers are rows; a non-matrix field is one row.

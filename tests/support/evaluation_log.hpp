@@ -9,9 +9,9 @@
 
 #include <tbb/global_control.h>
 
-#include "optbench/core/observer.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/core/problem.hpp"
+#include "../../core/observer.hpp"
+#include "../../core/optimizer.hpp"
+#include "../../core/problem.hpp"
 
 namespace optbench::testing {
 
@@ -59,8 +59,8 @@ struct LoggedRun {
 // One run of `budget` evaluations with at most `threads` worker threads, every
 // batch split across them (the evaluator's parallel path even for cheap
 // problems).
-inline LoggedRun logged_run(const Optimizer& optimizer, const Problem& problem,
-                            std::int64_t budget, std::uint64_t seed, int threads = 1) {
+inline LoggedRun logged_run(const Optimizer& optimizer, const Problem& problem, std::int64_t budget,
+                            std::uint64_t seed, int threads = 1) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                             static_cast<std::size_t>(threads));
   LoggedRun out{{}, EvaluationLog(problem.bounds())};

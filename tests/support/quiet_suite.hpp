@@ -4,8 +4,8 @@
 // under ctest -j).
 #include <filesystem>
 
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../harness/runner.hpp"
+#include "../../harness/suite.hpp"
 
 namespace optbench::testing {
 

@@ -32,7 +32,9 @@ class ScratchDir {
 
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
   operator const std::filesystem::path&() const { return path_; }  // NOLINT: used as a path
-  std::filesystem::path operator/(const std::filesystem::path& child) const { return path_ / child; }
+  std::filesystem::path operator/(const std::filesystem::path& child) const {
+    return path_ / child;
+  }
   [[nodiscard]] std::string string() const { return path_.string(); }
 
  private:

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "optbench/control/control.hpp"
+#include "../../control/control.hpp"
 
 namespace optbench::testing {
 

@@ -1,4 +1,4 @@
-#include "optbench/studies/ma2017/flight/closed_loop.hpp"
+#include "closed_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "optbench/core/errors.hpp"
+#include "../../../core/errors.hpp"
 
 namespace optbench::heli::flight {
 
@@ -18,8 +18,8 @@ constexpr int col_xp = col_xi + 3;                // outer integrators
 constexpr int col_xhat = col_xp + 3;              // observer states
 }  // namespace
 
-ClosedLoop hover_closed_loop(const Matrix& plant_a, const Matrix& plant_b,
-                             const Design& design, InnerFeedback feedback) {
+ClosedLoop hover_closed_loop(const Matrix& plant_a, const Matrix& plant_b, const Design& design,
+                             InnerFeedback feedback) {
   if (plant_a.rows() != plant_states || plant_a.cols() != plant_states || plant_b.rows() != 11 ||
       plant_b.cols() != 4)
     throw ConfigError("hover_closed_loop: plant must be 11x11 and 11x4");
@@ -31,7 +31,7 @@ ClosedLoop hover_closed_loop(const Matrix& plant_a, const Matrix& plant_b,
   // delta = D_state X + D_ref w, built row by row from the control laws.
   // Conversion unit at psi = 0: u~ = G_a^-1 u_out, u_out = -F [p; v; x_p].
   const Matrix g_inv_f = design.G_a.partialPivLu().solve(design.F_gain);  // 3 x 9
-  Matrix u_tilde = Matrix::Zero(3, n);                               // [col phi_r theta_r]
+  Matrix u_tilde = Matrix::Zero(3, n);                                    // [col phi_r theta_r]
   u_tilde.middleCols(col_p, 3) = -g_inv_f.leftCols(3);
   u_tilde.middleCols(State::u, 3) = -g_inv_f.middleCols(3, 3);  // v = [u v w] at psi = 0
   u_tilde.middleCols(col_xp, 3) = -g_inv_f.rightCols(3);
@@ -152,11 +152,13 @@ StepMetrics step_metrics(const StepTrace& trace, int axis, double size) {
   }
   for (int other = 0; other < 3; ++other) {
     if (other == axis) continue;
-    m.peak_cross_position = std::max(
-        m.peak_cross_position, trace.outputs.col(output_position + other).cwiseAbs().maxCoeff() / size);
+    m.peak_cross_position =
+        std::max(m.peak_cross_position,
+                 trace.outputs.col(output_position + other).cwiseAbs().maxCoeff() / size);
   }
   if (axis != 3)
-    m.peak_cross_heading = trace.outputs.col(output_state + State::psi).cwiseAbs().maxCoeff() / size;
+    m.peak_cross_heading =
+        trace.outputs.col(output_state + State::psi).cwiseAbs().maxCoeff() / size;
   return m;
 }
 

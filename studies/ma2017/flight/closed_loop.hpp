@@ -6,7 +6,7 @@
 // fitness F on perturbed plants (Monte Carlo) and stability checks.
 #include <vector>
 
-#include "optbench/problems/helicopter/design.hpp"
+#include "../../../problems/helicopter/design.hpp"
 
 namespace optbench::heli::flight {
 
@@ -25,8 +25,8 @@ inline constexpr int output_position = 0;
 inline constexpr int output_input = 3;
 inline constexpr int output_state = 7;
 
-ClosedLoop hover_closed_loop(const Matrix& plant_a, const Matrix& plant_b,
-                             const Design& design, InnerFeedback feedback);
+ClosedLoop hover_closed_loop(const Matrix& plant_a, const Matrix& plant_b, const Design& design,
+                             InnerFeedback feedback);
 
 // The time history of one step experiment, sampled at t_k = k dt, k = 0..steps.
 struct StepTrace {

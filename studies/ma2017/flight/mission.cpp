@@ -1,12 +1,12 @@
-#include "optbench/studies/ma2017/flight/mission.hpp"
+#include "mission.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/rng.hpp"
 
 namespace optbench::heli::flight {
 
@@ -20,7 +20,8 @@ double leg_duration(const Leg& leg, const Eigen::Vector3d& from, double yaw_befo
   }
   const double turn = std::abs(leg.yaw_deg * deg - yaw_before) / (leg.yaw_rate_deg * deg);
   if (!(leg.yaw_rate_deg > 0) || leg.hover_seconds < turn)
-    throw ConfigError("leg '" + leg.name + "': hover_seconds = " + std::to_string(leg.hover_seconds) +
+    throw ConfigError("leg '" + leg.name +
+                      "': hover_seconds = " + std::to_string(leg.hover_seconds) +
                       " is shorter than the yaw turn (" + std::to_string(turn) + " s)");
   return leg.hover_seconds;
 }
@@ -55,16 +56,11 @@ Leg hover_leg(std::string name, double seconds, double yaw_deg, double yaw_rate_
 Mission paper_mission() {
   Mission m;
   m.start = Eigen::Vector3d(0, 0, 0);  // A, on the ground
-  m.legs = {hover_leg("hover A", 3, 0),
-            move_leg("take-off A", {0, 0, -10}, 1.0),
-            move_leg("A-B", {20, 0, -10}, 2.0),
-            hover_leg("hover B", 8, 90),
-            move_leg("B-C", {20, 20, -10}, 2.0),
-            move_leg("C-D", {0, 20, -10}, 2.0),
-            hover_leg("hover D", 8, 180),
-            move_leg("D-E", {0, 20, -5}, 1.0),
-            hover_leg("hover E", 8, 270),
-            move_leg("E-F", {0, 0, -5}, 2.0),
+  m.legs = {hover_leg("hover A", 3, 0),          move_leg("take-off A", {0, 0, -10}, 1.0),
+            move_leg("A-B", {20, 0, -10}, 2.0),  hover_leg("hover B", 8, 90),
+            move_leg("B-C", {20, 20, -10}, 2.0), move_leg("C-D", {0, 20, -10}, 2.0),
+            hover_leg("hover D", 8, 180),        move_leg("D-E", {0, 20, -5}, 1.0),
+            hover_leg("hover E", 8, 270),        move_leg("E-F", {0, 0, -5}, 2.0),
             hover_leg("hover F", 10, 270)};
   return m;
 }
@@ -74,8 +70,10 @@ double mission_duration(const Mission& mission) {
   double yaw = mission.start_yaw_deg * deg, total = 0;
   for (const Leg& leg : mission.legs) {
     total += leg_duration(leg, at, yaw);
-    if (leg.hover) yaw = leg.yaw_deg * deg;
-    else at = leg.target;
+    if (leg.hover)
+      yaw = leg.yaw_deg * deg;
+    else
+      at = leg.target;
   }
   return total;
 }
@@ -103,8 +101,10 @@ Reference reference_at(const Mission& mission, double t) {
       return ref;
     }
     start += duration;
-    if (leg.hover) yaw = leg.yaw_deg * deg;
-    else at = leg.target;
+    if (leg.hover)
+      yaw = leg.yaw_deg * deg;
+    else
+      at = leg.target;
   }
   return {mission.start, mission.start_yaw_deg * deg, 0};  // no legs
 }
@@ -131,7 +131,8 @@ FlightLog fly(const Model& plant, const Design& design, const Mission& mission,
               const FlightConditions& c, const FlightState& initial) {
   if (design.lqg.L.rows() != inner_states)
     throw ConfigError("fly: the design has no Kalman gain (rho must be > 0)");
-  if (!(c.dt > 0 && c.dt <= 0.05)) throw ConfigError("fly: dt = " + std::to_string(c.dt) + " must be in (0, 0.05]");
+  if (!(c.dt > 0 && c.dt <= 0.05))
+    throw ConfigError("fly: dt = " + std::to_string(c.dt) + " must be in (0, 0.05]");
   if (!(c.gps_rate_hz > 0)) throw ConfigError("fly: gps_rate_hz must be > 0");
   const Matrix a = plant.a_matrix();
   const Matrix b = plant.b_matrix();
@@ -150,9 +151,10 @@ FlightLog fly(const Model& plant, const Design& design, const Mission& mission,
   const double duration = mission_duration(mission);
   const auto steps = static_cast<int>(std::ceil(duration / c.dt));
   FlightLog log;
-  log.columns = {"t", "north", "east", "down", "north_ref", "east_ref", "down_ref", "yaw_ref",
-                 "u", "v", "w", "theta", "phi", "q", "p", "a_s", "b_s", "r", "psi",
-                 "col", "lat", "lon", "ped", "gust_u", "gust_v", "gust_w", "leg"};
+  log.columns = {"t",       "north", "east",   "down",   "north_ref", "east_ref", "down_ref",
+                 "yaw_ref", "u",     "v",      "w",      "theta",     "phi",      "q",
+                 "p",       "a_s",   "b_s",    "r",      "psi",       "col",      "lat",
+                 "lon",     "ped",   "gust_u", "gust_v", "gust_w",    "leg"};
   log.data.resize(steps + 1, static_cast<Eigen::Index>(log.columns.size()));
 
   Rng rng(c.seed);
@@ -234,8 +236,7 @@ FlightLog fly(const Model& plant, const Design& design, const Mission& mission,
     const auto derivative = [&](const Eigen::Matrix<double, 14, 1>& z) {
       Eigen::Matrix<double, 14, 1> dz;
       dz.head<11>() = a * z.head<11>() + b * delta + b_gust * s.gust;
-      const double kinematics_heading =
-          c.kinematics_at_reference_heading ? ref.yaw : z(State::psi);
+      const double kinematics_heading = c.kinematics_at_reference_heading ? ref.yaw : z(State::psi);
       dz.tail<3>() = heading_rotation(kinematics_heading) * z.head<3>();
       return dz;
     };

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "optbench/problems/helicopter/design.hpp"
+#include "../../../problems/helicopter/design.hpp"
 
 namespace optbench::heli::flight {
 
@@ -28,7 +28,7 @@ struct Leg {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // NED, m (moves only)
   double speed = 2.0;                                // m/s (moves only)
   double hover_seconds = 0.0;
-  double yaw_deg = 0.0;       // heading reached during the hover
+  double yaw_deg = 0.0;  // heading reached during the hover
   double yaw_rate_deg = 30.0;
 };
 // A move to `target` at `speed`, and a hover of `seconds` turning to `yaw_deg`.
@@ -55,17 +55,17 @@ double mission_duration(const Mission& mission);
 
 // Sensor noise and turbulence. Defaults and their sources are in mission.cpp.
 struct FlightConditions {
-  double dt = 0.01;                  // s, controller and simulation step
-  double gps_position_sigma = 1.0;   // m per axis (paper: GPS "1 m accuracy")
-  double gps_velocity_sigma = 0.1;   // m/s per axis
-  double gps_rate_hz = 18.0;         // paper's GPS update rate
-  double attitude_sigma_deg = 0.5;   // roll and pitch, white at 1/dt
+  double dt = 0.01;                 // s, controller and simulation step
+  double gps_position_sigma = 1.0;  // m per axis (paper: GPS "1 m accuracy")
+  double gps_velocity_sigma = 0.1;  // m/s per axis
+  double gps_rate_hz = 18.0;        // paper's GPS update rate
+  double attitude_sigma_deg = 0.5;  // roll and pitch, white at 1/dt
   double heading_sigma_deg = 1.0;
-  double turbulence_sigma_horizontal = 1.46;  // m/s, u and v gust components
-  double turbulence_sigma_vertical = 0.77;    // m/s
-  double turbulence_length_horizontal = 67.0; // m
-  double turbulence_length_vertical = 10.0;   // m
-  double turbulence_airspeed = 5.0;           // m/s, frozen-field transport speed
+  double turbulence_sigma_horizontal = 1.46;   // m/s, u and v gust components
+  double turbulence_sigma_vertical = 0.77;     // m/s
+  double turbulence_length_horizontal = 67.0;  // m
+  double turbulence_length_vertical = 10.0;    // m
+  double turbulence_airspeed = 5.0;            // m/s, frozen-field transport speed
   std::uint64_t seed = 1;
   bool noise = true;
   bool gust = true;

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/studies/ma2017/flight/closed_loop.hpp"
-#include "optbench/studies/ma2017/flight/mission.hpp"
+#include "../../../problems/helicopter/design.hpp"
+#include "../flight/closed_loop.hpp"
+#include "../flight/mission.hpp"
 
 namespace optbench::heli::flight {
 namespace {
@@ -32,8 +32,8 @@ TEST(FlightDesign, ClosedLoopCostMatchesTheProblemsFitness) {
   for (const auto& z : {baseline_z, std::array<double, 8>{1.5, 2.0, 0.5, -1.0, 1.0, 2.0, 0.0, -0.5},
                         std::array<double, 8>{2.5, 1.0, 3.5, 0.5, -1.0, 0.5, 1.0, 0.3}}) {
     const Design d = design_lqg(mettler_r50(), Weights::from_exponents(z), 0.0);
-    const ClosedLoop loop = hover_closed_loop(mettler_r50().a_matrix(), mettler_r50().b_matrix(),
-                                              d, InnerFeedback::state);
+    const ClosedLoop loop = hover_closed_loop(mettler_r50().a_matrix(), mettler_r50().b_matrix(), d,
+                                              InnerFeedback::state);
     const Eigen::Map<const Eigen::VectorXd> zv(z.data(), 8);
     const Fitness reference = evaluate_fitness(mettler_r50(), Weights::from_exponents(zv));
     ASSERT_NE(reference.outcome, Fitness::Outcome::design_failed);
@@ -47,8 +47,7 @@ TEST(FlightSimulation, HoverHoldsWithoutNoiseAndGust) {
   m.start = Eigen::Vector3d(3, -4, -10);
   m.start_yaw_deg = 60;
   m.legs = {hover_leg("hold", 30, 60, 1e9)};  // hold this heading: the trim starts there
-  const FlightLog log =
-      fly(mettler_r50(), d, m, quiet(), hover_trim(d, m.start, 60 * M_PI / 180));
+  const FlightLog log = fly(mettler_r50(), d, m, quiet(), hover_trim(d, m.start, 60 * M_PI / 180));
   double worst_position = 0, worst_state = 0;
   for (Eigen::Index k = 0; k < log.data.rows(); ++k) {
     worst_position = std::max(

@@ -16,17 +16,22 @@
 
 #include <gtest/gtest.h>
 
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/studies/ma2017/flight/mission.hpp"
+#include "../../../problems/helicopter/design.hpp"
+#include "../flight/mission.hpp"
 
 namespace optbench::heli::flight {
 namespace {
 
 constexpr double deg = M_PI / 180.0;
 // The best weighting of the paper study (results/paper, fig8_best.csv).
-const std::array<double, 8> tuned_z = {4, 3.999977188455853, -2, -1.7496673894405226,
-                                       -0.00044411926049203363, 0.50218649157379514,
-                                       2.366702909088394, -2};
+const std::array<double, 8> tuned_z = {4,
+                                       3.999977188455853,
+                                       -2,
+                                       -1.7496673894405226,
+                                       -0.00044411926049203363,
+                                       0.50218649157379514,
+                                       2.366702909088394,
+                                       -2};
 const std::array<double, 8> heading_baseline_z = {3, 3, 3, 0, 0, 0, 0, 0};
 constexpr double rho = 1e6;  // the study's Kalman weighting
 
@@ -58,7 +63,8 @@ FlightSummary fly_summary(const std::array<double, 8>& z, bool linearised_rotati
     s.max_position_error = std::max(s.max_position_error, e);
     s.max_heading_error_deg = std::max(s.max_heading_error_deg, h);
     if (e > 10) diverging = true;
-    if (!diverging) s.heading_error_before_divergence_deg = std::max(s.heading_error_before_divergence_deg, h);
+    if (!diverging)
+      s.heading_error_before_divergence_deg = std::max(s.heading_error_before_divergence_deg, h);
   }
   return s;
 }
@@ -69,9 +75,9 @@ FlightSummary fly_summary(const std::array<double, 8>& z, bool linearised_rotati
 const std::array<double, 8> small_noise_weight_z = {
     3.36360438629041,   3.610275907045796,  -1.6456069337985364, -1.4827957496403632,
     1.2492930028752007, 1.7498324393129023, 3.6932953612655113,  -0.5806878857441689};
-const std::array<double, 8> robust_z = {
-    1.682368663034199,  2.0309402631554674, 0.8946034752116867, -1.4229150749004216,
-    0.9978710656115038, 1.548010286538727,  2.240049829025962,  0.20484788214346564};
+const std::array<double, 8> robust_z = {1.682368663034199,   2.0309402631554674, 0.8946034752116867,
+                                        -1.4229150749004216, 0.9978710656115038, 1.548010286538727,
+                                        2.240049829025962,   0.20484788214346564};
 
 TEST(HeadingDivergence, FOptimalDesignGivesHeadingUpAndLeavesTheLinearisedRegion) {
   // Without noise the exact loop stays bounded, but the heading is not held:
@@ -105,8 +111,8 @@ TEST(HeadingDivergence, HeadingGivenUpDivergesEvenWithoutNoise) {
 // results/control/robust heading_front.csv, chosen row): F = 1.8335, 1 %
 // above the F-optimum, z3 = 3.46 instead of -2.
 const std::array<double, 8> heading_bounded_z = {
-    3.8636146766350277, 3.913947794947014,  3.4555474368249226, -1.9457890371992173,
-    0.9248903717823745, 1.394297802855576,  3.274339676855236,  -1.085789820764582};
+    3.8636146766350277, 3.913947794947014, 3.4555474368249226, -1.9457890371992173,
+    0.9248903717823745, 1.394297802855576, 3.274339676855236,  -1.085789820764582};
 
 TEST(HeadingDivergence, HeadingBoundedDesignNearTheFOptimumFliesWithNoise) {
   // The F-optimal design's noise flights leave the linearised region; the
@@ -129,9 +135,9 @@ TEST(HeadingDivergence, DesignsThatHoldTheHeadingStayBounded) {
   for (const auto& z : {heading_baseline_z, robust_z}) {
     const FlightSummary exact = fly_summary(z, false, 1, true);
     const FlightSummary linear = fly_summary(z, true, 1, true);
-    std::printf("z3 = %.2f, noise: exact max error %.3g m (|psi-psi_r| %.3g deg), R(psi_r) %.3g m\n",
-                z[2], exact.max_position_error, exact.max_heading_error_deg,
-                linear.max_position_error);
+    std::printf(
+        "z3 = %.2f, noise: exact max error %.3g m (|psi-psi_r| %.3g deg), R(psi_r) %.3g m\n", z[2],
+        exact.max_position_error, exact.max_heading_error_deg, linear.max_position_error);
     ASSERT_TRUE(exact.finite && linear.finite);
     EXPECT_LT(exact.max_position_error, 20.0);
     EXPECT_LT(exact.max_heading_error_deg, 32.0);

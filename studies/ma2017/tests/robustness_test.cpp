@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "optbench/studies/ma2017/robustness.hpp"
+#include "../robustness.hpp"
 
 namespace optbench::heli {
 namespace {

@@ -2,7 +2,7 @@
 // and one problem (a shifted sphere), registered through OPTBENCH_PLUGIN.
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/plugin.hpp"
+#include "../../../core/plugin.hpp"
 
 namespace {
 
@@ -34,10 +34,14 @@ class ShiftedSphere final : public optbench::Problem {
 
 OPTBENCH_PLUGIN("test-good", host) {
   host.add_optimizer(optbench::optimizer_entry(
-      {"test-plugin-sampler", "uniform sampling, from a test plugin",
-       {optbench::ParameterSpec::integer("batch", 8, 1, 1000, "candidates per batch")}, {},
+      {"test-plugin-sampler",
+       "uniform sampling, from a test plugin",
+       {optbench::ParameterSpec::integer("batch", 8, 1, 1000, "candidates per batch")},
+       {},
        run_sampler}));
-  host.add_problem({"test-plugin-sphere", "shifted sphere, from a test plugin", {},
+  host.add_problem({"test-plugin-sphere",
+                    "shifted sphere, from a test plugin",
+                    {},
                     [](const nlohmann::json&) -> std::unique_ptr<optbench::Problem> {
                       return std::make_unique<ShiftedSphere>();
                     }});

@@ -1,5 +1,5 @@
 // A test plugin that claims another plugin ABI: the loader must refuse it.
-#include "optbench/core/plugin.hpp"
+#include "../../../core/plugin.hpp"
 
 namespace {
 void register_nothing(optbench::PluginHost& /*host*/) {}
@@ -7,12 +7,12 @@ void register_nothing(optbench::PluginHost& /*host*/) {}
 
 extern "C" __attribute__((visibility("default"))) const optbench::PluginDescription*
 optbench_plugin_v1() {
-  static const optbench::PluginDescription description{
-      [] {
-        optbench::PluginAbiTag tag = optbench::current_plugin_abi();
-        tag.optbench_abi += 1;
-        return tag;
-      }(),
-      "test-wrong-abi", &register_nothing};
+  static const optbench::PluginDescription description{[] {
+                                                         optbench::PluginAbiTag tag =
+                                                             optbench::current_plugin_abi();
+                                                         tag.optbench_abi += 1;
+                                                         return tag;
+                                                       }(),
+                                                       "test-wrong-abi", &register_nothing};
   return &description;
 }

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/bbob/bbob.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../problems/bbob/bbob.hpp"
 
 namespace {
 
@@ -89,9 +89,9 @@ TEST(BbobRegression, MatchesCocoStoredValues) {
         std::max(worst[static_cast<std::size_t>(c.function)], rel);
   }
   for (int f = 1; f <= 24; ++f)
-    std::printf("f%d max relative deviation from COCO %.3g\n", f, worst[static_cast<std::size_t>(f)]);
+    std::printf("f%d max relative deviation from COCO %.3g\n", f,
+                worst[static_cast<std::size_t>(f)]);
 }
-
 
 // Where the formula has no rotation the values agree to about 1e-12 of the
 // distance to the optimum value (plus the rounding of the stored 17 digits).
@@ -116,12 +116,12 @@ TEST(BbobRegression, UnrotatedFunctionsAgreeTo1e12OfPrecision) {
 // of COCO's functions; it compares in single precision, we ask for 1e-9.
 TEST(BbobReference, IohExperimenterInstance1Dimension5) {
   const double expected[24] = {
-      161.17445568,       12653420.412225708, -97.06158297486468, 8845.53524810093,
-      121.9133638725643,  423021.00682286796, 278.3290201933729,  4315.032550201522,
-      95168.253629631741, 969025.0451803299,  20911310.769634742, 187251637.66430587,
-      2198.7155122256763, 261.60997479957,    1103.1553337856833, 273.87870697835791,
+      161.17445568,       12653420.412225708, -97.06158297486468,  8845.53524810093,
+      121.9133638725643,  423021.00682286796, 278.3290201933729,   4315.032550201522,
+      95168.253629631741, 969025.0451803299,  20911310.769634742,  187251637.66430587,
+      2198.7155122256763, 261.60997479957,    1103.1553337856833,  273.87870697835791,
       35.410739487431208, 107.64134358767826, -40.269198932753994, 49739.05388887795,
-      116.29585727504872, -914.902473409051,  18.635078550302751, 1782.2733296400438};
+      116.29585727504872, -914.902473409051,  18.635078550302751,  1782.2733296400438};
   const double x[5] = {0.1, 1.0, 2.0, 4.0, 5.4};
   for (int f = 1; f <= 24; ++f) {
     const BbobProblem p(f, 1, 5);
@@ -133,9 +133,9 @@ TEST(BbobReference, IohExperimenterInstance1Dimension5) {
 // f_opt of instance 1, as the BBOB 2009/2010 code reports it for every
 // dimension (the instance-1 table reproduced in many ports of that code).
 TEST(BbobReference, FoptOfInstance1) {
-  const double fopt[24] = {79.48,  -209.88, -462.09, -462.09, -9.21,  35.9,   92.94,  149.15,
-                           123.83, -54.94,  76.27,   -621.11, 29.97,  -52.35, 1000.0, 71.35,
-                           -16.94, -16.94,  -102.55, -546.5,  40.78,  -1000.0, 6.87,  102.61};
+  const double fopt[24] = {79.48,  -209.88, -462.09, -462.09, -9.21, 35.9,    92.94,  149.15,
+                           123.83, -54.94,  76.27,   -621.11, 29.97, -52.35,  1000.0, 71.35,
+                           -16.94, -16.94,  -102.55, -546.5,  40.78, -1000.0, 6.87,   102.61};
   for (int f = 1; f <= 24; ++f)
     for (long d : {2L, 10L, 40L}) {
       const BbobProblem p(f, 1, d);
@@ -166,10 +166,10 @@ TEST(BbobProperties, SpecialCases) {
     const BbobProblem f17(17, instance, 10), f18(18, instance, 10), f3(3, instance, 10),
         f4(4, instance, 10);
     for (Eigen::Index i = 0; i < 10; ++i) {
-      EXPECT_EQ(std::fabs(f5.x_opt()(i)), 5.0);         // a corner of the box
-      EXPECT_EQ(std::fabs(f24.x_opt()(i)), 1.25);       // mu0 / 2
+      EXPECT_EQ(std::fabs(f5.x_opt()(i)), 5.0);    // a corner of the box
+      EXPECT_EQ(std::fabs(f24.x_opt()(i)), 1.25);  // mu0 / 2
       EXPECT_EQ(std::fabs(f20.x_opt()(i)), 0.5 * 4.2096874633);
-      EXPECT_EQ(f17.x_opt()(i), f18.x_opt()(i));        // f18 shares f17's seed
+      EXPECT_EQ(f17.x_opt()(i), f18.x_opt()(i));  // f18 shares f17's seed
       // f4: |x_opt| on the 1st, 3rd, ... coordinate, otherwise f3's x_opt.
       EXPECT_EQ(f4.x_opt()(i), i % 2 == 0 ? std::fabs(f3.x_opt()(i)) : f3.x_opt()(i));
     }

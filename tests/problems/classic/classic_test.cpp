@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/problems/classic/functions.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../../problems/classic/functions.hpp"
+#include "../../../problems/registry.hpp"
 
 namespace optbench {
 
@@ -19,9 +19,9 @@ TEST(Classic, KnownOptimaAreZero) {
   EXPECT_NEAR(ackley(zeros), 0.0, 1e-14);
   // Schwefel 2.26 minimum at x_i = 420.968746 (Yao et al. 1999: -12569.5 at D = 30).
   EXPECT_NEAR(schwefel_2_26(Eigen::VectorXd::Constant(7, 420.9687462275036)), 0.0, 1e-9);
-  EXPECT_NEAR(schwefel_2_26(Eigen::VectorXd::Constant(30, 420.9687462275036)) -
-                  418.9828872724339 * 30,
-              -12569.4866, 1e-3);
+  EXPECT_NEAR(
+      schwefel_2_26(Eigen::VectorXd::Constant(30, 420.9687462275036)) - 418.9828872724339 * 30,
+      -12569.4866, 1e-3);
 }
 
 TEST(Classic, HandComputedValues) {

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/ask_tell.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/command/command_problem.hpp"
+#include "../../../core/ask_tell.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../optimizers/registry.hpp"
+#include "../../../problems/command/command_problem.hpp"
 
 namespace {
 

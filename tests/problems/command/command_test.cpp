@@ -11,12 +11,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/command/command_problem.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/evaluator.hpp"
+#include "../../../core/optimizer.hpp"
+#include "../../../optimizers/registry.hpp"
+#include "../../../problems/command/command_problem.hpp"
+#include "../../../problems/registry.hpp"
 
 namespace {
 
@@ -262,8 +262,8 @@ TEST(CommandProblem, ConcurrentCallsShareThePool) {
 TEST(CommandProblem, RegistryEntryValidatesOptions) {
   REQUIRE_PYTHON();
   const auto p = problem_registry().make(
-      "command", nlohmann::json{{"command", program()}, {"dimension", 2}, {"lower", -2.0},
-                                {"upper", 2.0}});
+      "command",
+      nlohmann::json{{"command", program()}, {"dimension", 2}, {"lower", -2.0}, {"upper", 2.0}});
   EXPECT_EQ(p->dimension(), 2);
   EXPECT_EQ(p->bounds().upper(1), 2.0);
   EXPECT_EQ(p->evaluate(Eigen::Vector2d(1.0, 2.0)), 5.0);

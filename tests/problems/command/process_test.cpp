@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/command/command_problem.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../problems/command/command_problem.hpp"
 
 namespace {
 
@@ -99,9 +99,10 @@ TEST(CommandProcesses, ChildrenOfAWorkingProgramEndWithTheProblem) {
       "read -r hello; while read -r request; do "
       "id=${request#*\\\"id\\\":}; id=${id%%,*}; printf '{\"id\":%s,\"f\":[1.5]}\\n' \"$id\"; done";
   {
-    const CommandProblem problem(slow_limits(
-        "sleep 300 & echo $! > '" + in_group + "'; setsid sleep 300 < /dev/null > /dev/null 2>&1 & "
-        "echo $! > '" + detached + "'; " + answer));
+    const CommandProblem problem(slow_limits("sleep 300 & echo $! > '" + in_group +
+                                             "'; setsid sleep 300 < /dev/null > /dev/null 2>&1 & "
+                                             "echo $! > '" +
+                                             detached + "'; " + answer));
     EXPECT_EQ(problem.evaluate(Eigen::VectorXd::Zero(1)), 1.5);
     EXPECT_EQ(problem.evaluate(Eigen::VectorXd::Ones(1)), 1.5);
     EXPECT_EQ(problem.failures().starts, 1);

@@ -12,10 +12,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/problems/command/command_problem.hpp"
-#include "optbench/problems/command/reply.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/evaluator.hpp"
+#include "../../../problems/command/command_problem.hpp"
+#include "../../../problems/command/reply.hpp"
 
 namespace {
 
@@ -41,12 +41,18 @@ TEST(CommandReply, ReadsValuesAndNull) {
 }
 
 TEST(CommandReply, RefusesWhatTheOtherReadersRefuse) {
-  EXPECT_NE(refusal(R"({"id":1,"f":[1,2],"f":[0,0]})").find("duplicate key 'f'"), std::string::npos);
-  const std::string deep = "{\"id\":1,\"f\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_NE(refusal(R"({"id":1,"f":[1,2],"f":[0,0]})").find("duplicate key 'f'"),
+            std::string::npos);
+  const std::string deep =
+      "{\"id\":1,\"f\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
   EXPECT_NE(refusal(deep).find("nested deeper than"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":2,"f":[1,2]})").find("command reply.id = 2 for request 1"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":1,"f":[1]})").find("command reply.f has 1 values for 2 candidates"), std::string::npos);
-  EXPECT_NE(refusal(R"({"id":1,"f":["1",2]})").find("command reply.f[0] = \"1\" is neither a number nor null"), std::string::npos);
+  EXPECT_NE(refusal(R"({"id":2,"f":[1,2]})").find("command reply.id = 2 for request 1"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"id":1,"f":[1]})").find("command reply.f has 1 values for 2 candidates"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"id":1,"f":["1",2]})")
+                .find("command reply.f[0] = \"1\" is neither a number nor null"),
+            std::string::npos);
 }
 
 TEST(CommandReply, MessagesQuoteBadBytesEscaped) {
@@ -70,8 +76,7 @@ TEST(CommandReply, CorpusRepliesThroughAProgramAreReadOrGarbled) {
   for (const auto& file : files) {
     SCOPED_TRACE(file.filename().string());
     CommandOptions o;
-    o.command = "read -r hello; read -r request; cat '" + file.string() +
-                "'; printf '\\n'";
+    o.command = "read -r hello; read -r request; cat '" + file.string() + "'; printf '\\n'";
     o.dimension = 1;
     o.timeout = 30.0;
     o.max_start_failures = 100;  // every start garbles: still candidates, not a run error

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/harness/runner.hpp"
-#include "optbench/harness/suite.hpp"
+#include "../../../harness/runner.hpp"
+#include "../../../harness/suite.hpp"
 #include "tests/support/run_files.hpp"
 
 namespace optbench {

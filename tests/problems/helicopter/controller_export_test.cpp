@@ -10,11 +10,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/controller_json.hpp"
-#include "optbench/control/controller_writers.hpp"
-#include "optbench/control/margins.hpp"
-#include "optbench/problems/helicopter/controller_export.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
+#include "../../../control/controller_json.hpp"
+#include "../../../control/controller_writers.hpp"
+#include "../../../control/margins.hpp"
+#include "../../../problems/helicopter/controller_export.hpp"
+#include "../../../problems/helicopter/problem.hpp"
 #include "tests/support/controller_formats.hpp"
 #include "tests/support/third_order_lag.hpp"
 
@@ -61,10 +61,12 @@ TEST(ControllerExport, MatricesReproduceTheEvaluatedF) {
   const double f = evaluate_fitness(mettler_r50(), w, options).f;
   EXPECT_EQ(c.at("weights").at("f").get<double>(), f);
   const auto& m = c.at("matrices");
-  const auto zoh = control::c2d_zoh(named_matrix_values(m.at("A_cl")), named_matrix_values(m.at("B_cl")), 0.01);
+  const auto zoh =
+      control::c2d_zoh(named_matrix_values(m.at("A_cl")), named_matrix_values(m.at("B_cl")), 0.01);
   const control::Matrix cc = named_matrix_values(m.at("C_cl"));
   EXPECT_NEAR(fitness_from(zoh.Phi, zoh.Gamma, cc, 0.01, 1.0, 0.5), f, 1e-9 * f);
-  EXPECT_NEAR(fitness_from(named_matrix_values(m.at("Phi")), named_matrix_values(m.at("Gamma")), cc, 0.01, 1.0, 0.5),
+  EXPECT_NEAR(fitness_from(named_matrix_values(m.at("Phi")), named_matrix_values(m.at("Gamma")), cc,
+                           0.01, 1.0, 0.5),
               f, 1e-9 * f);
   // The closed loop is the one the gains make: its eigenvalues are stable.
   EXPECT_LT(control::max_real_eigenvalue(named_matrix_values(m.at("A_cl"))), -1e-6);
@@ -92,8 +94,8 @@ TEST(ControllerExport, NamedGainsAndShapes) {
   }
   ASSERT_EQ(c.at("margins").size(), 4u);
   for (const auto& mg : c.at("margins")) EXPECT_GT(mg.at("phase_margin_deg").get<double>(), 0.0);
-  EXPECT_THROW((void)controller_export(mettler_r50(),
-                                       Weights::from_exponents(Eigen::VectorXd::Constant(8, 300.0))),
+  EXPECT_THROW((void)controller_export(
+                   mettler_r50(), Weights::from_exponents(Eigen::VectorXd::Constant(8, 300.0))),
                NumericalError);
 }
 
@@ -127,7 +129,8 @@ TEST(ControllerExport, PythonSnippetRebuildsTheMatrices) {
           << "print('%.17g' % f)\n";
   }
   const std::string out_file = dir + "optbench_check_controller.out";
-  ASSERT_EQ(std::system((python + " " + dir + "optbench_check_controller.py > " + out_file).c_str()), 0);
+  ASSERT_EQ(
+      std::system((python + " " + dir + "optbench_check_controller.py > " + out_file).c_str()), 0);
   std::ifstream in(out_file);
   double f_python = 0.0;
   in >> f_python;
@@ -219,7 +222,8 @@ TEST(ControllerExport, LowerGainMarginCrossingsMatchOctavesMargin) {
 }
 
 TEST(ControllerExport, MatlabScriptLoadsOctavesControlPackageBeforeSs) {
-  const std::string m = controller_to_matlab(controller_export(mettler_r50(), Weights::from_exponents(tuned_z())));
+  const std::string m =
+      controller_to_matlab(controller_export(mettler_r50(), Weights::from_exponents(tuned_z())));
   const std::size_t guard = m.find("if exist('OCTAVE_VERSION', 'builtin')");
   const std::size_t load = m.find("pkg load control");
   const std::size_t ss = m.find("ctrl.sys = ss(");

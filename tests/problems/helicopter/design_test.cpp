@@ -5,12 +5,12 @@
 #include <complex>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/problems/helicopter/simulation_kernel.hpp"
+#include "../../../core/rng.hpp"
+#include "../../../problems/helicopter/design.hpp"
+#include "../../../problems/helicopter/simulation_kernel.hpp"
 
 namespace {
 using namespace optbench;
@@ -42,7 +42,7 @@ std::vector<Eigen::VectorXd> box_sample(int random_points, std::uint64_t seed) {
 TEST(Model, OpenLoopEigenvaluesMatchSpecCheckValues) {
   const Eigen::VectorXcd eig = control::eigenvalues(mettler_r50().a_matrix());
   const std::vector<std::complex<double>> expected = {
-      {-15.096, 9.111}, {-15.096, -9.111}, {-6.334, 1.154}, {-6.334, -1.154},
+      {-15.096, 9.111}, {-15.096, -9.111}, {-6.334, 1.154},  {-6.334, -1.154},
       {-4.129, 0.0},    {-1.014, 0.247},   {-1.014, -0.247}, {-0.614, 0.0},
       {0.0, 0.0},       {0.748, 0.212},    {0.748, -0.212}};
   ASSERT_EQ(eig.size(), 11);
@@ -166,8 +166,8 @@ TEST(Fitness, InvariantToCommonShiftOfEachLoopsExponents) {
       const Fitness moved = evaluator.evaluate(Weights::from_exponents(shifted));
       EXPECT_EQ(base.outcome, moved.outcome) << "z = " << z.transpose();
       if (base.outcome == Fitness::Outcome::ok) {
-        EXPECT_NEAR(moved.f, base.f, 1e-8 * base.f) << "z = " << z.transpose() << " shift "
-                                                    << shift << " on z" << first + 1;
+        EXPECT_NEAR(moved.f, base.f, 1e-8 * base.f)
+            << "z = " << z.transpose() << " shift " << shift << " on z" << first + 1;
         ++compared;
       }
     }
@@ -193,7 +193,10 @@ TEST(Fitness, AlwaysFiniteOverTheBoxIncludingCorners) {
         ++unstable;
         EXPECT_EQ(f.f, instability_penalty * (1.0 + std::max(0.0, f.max_real_eig)));
         break;
-      case Fitness::Outcome::design_failed: ++failed; EXPECT_EQ(f.f, design_failure_penalty); break;
+      case Fitness::Outcome::design_failed:
+        ++failed;
+        EXPECT_EQ(f.f, design_failure_penalty);
+        break;
     }
   }
   // The box holds both kinds of closed loop.

@@ -5,19 +5,24 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/helicopter/controller_export.hpp"
-#include "optbench/problems/helicopter/noise_objective.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/rng.hpp"
+#include "../../../problems/helicopter/controller_export.hpp"
+#include "../../../problems/helicopter/noise_objective.hpp"
+#include "../../../problems/helicopter/problem.hpp"
 
 namespace optbench::heli {
 namespace {
 
 const std::array<double, 8> baseline_z = {3, 3, 3, 0, 0, 0, 0, 0};
-const std::array<double, 8> tuned_z = {4, 3.999977188455853, -2, -1.7496673894405226,
-                                       -0.00044411926049203363, 0.50218649157379514,
-                                       2.366702909088394, -2};
+const std::array<double, 8> tuned_z = {4,
+                                       3.999977188455853,
+                                       -2,
+                                       -1.7496673894405226,
+                                       -0.00044411926049203363,
+                                       0.50218649157379514,
+                                       2.366702909088394,
+                                       -2};
 
 TEST(NoiseObjective, NoiseEntersOnlyThroughTheController) {
   const Model m = mettler_r50();
@@ -28,13 +33,14 @@ TEST(NoiseObjective, NoiseEntersOnlyThroughTheController) {
   // Kinematics p' = v read the true velocity: no noise there.
   EXPECT_EQ(b_n.block(position_offset, 0, 3, 9).norm(), 0.0);
   // Outer integrators integrate the measured position: identity on N, E, D noise.
-  EXPECT_NEAR((b_n.block(outer_integrator_offset, 0, 3, 3) - control::Matrix::Identity(3, 3)).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      (b_n.block(outer_integrator_offset, 0, 3, 3) - control::Matrix::Identity(3, 3)).norm(), 0.0,
+      1e-12);
   // The plant rows are B times the controller's reading of the noise.
   const control::Matrix plant_rows = b_n.topRows(11);
   control::Matrix expected(11, 9);
-  const std::array<int, 9> meas = {11, 12, 13, State::u, State::v, State::w,
-                                   State::phi, State::theta, State::psi};
+  const std::array<int, 9> meas = {11,       12,         13,           State::u,  State::v,
+                                   State::w, State::phi, State::theta, State::psi};
   for (int j = 0; j < 9; ++j)
     expected.col(j) = m.b_matrix() * d.C_input.col(meas[static_cast<std::size_t>(j)]);
   EXPECT_LT((plant_rows - expected).norm(), 1e-9 * (1 + expected.norm()));
@@ -54,8 +60,8 @@ TEST(NoiseObjective, H2MatchesASimulatedNoiseResponse) {
   const double deg = M_PI / 180;
   Eigen::Matrix<double, 9, 1> sigma;
   sigma << 1, 1, 1, 0.1, 0.1, 0.1, 0.5 * deg, 0.5 * deg, 1 * deg;
-  const std::array<int, 9> meas = {11, 12, 13, State::u, State::v, State::w,
-                                   State::phi, State::theta, State::psi};
+  const std::array<int, 9> meas = {11,       12,         13,           State::u,  State::v,
+                                   State::w, State::phi, State::theta, State::psi};
   Rng rng(7);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(closed_loop_states);
   Eigen::VectorXd n(9);

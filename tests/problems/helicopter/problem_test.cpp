@@ -1,22 +1,22 @@
 // The registered problem "helicopter": options, model files, determinism
 // across thread counts.
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/evaluator.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/evaluator.hpp"
+#include "../../../core/rng.hpp"
+#include "../../../problems/helicopter/problem.hpp"
+#include "../../../problems/registry.hpp"
 
 namespace {
 using namespace optbench;
@@ -64,10 +64,11 @@ TEST(HelicopterProblem, RegisteredWithBoxAndOptions) {
   const auto itae_only = problem_registry().make("helicopter", {{"l2", 0.0}});
   const auto effort_only = problem_registry().make("helicopter", {{"l1", 0.0}});
   EXPECT_NEAR(itae_only->evaluate(z) + effort_only->evaluate(z), f, 1e-12 * f);
-  expect_config_error([] { (void)problem_registry().make("helicopter", {{"speed", 1}}); },
-                      "speed");
+  expect_config_error([] { (void)problem_registry().make("helicopter", {{"speed", 1}}); }, "speed");
   expect_config_error(
-      [] { (void)problem_registry().make("helicopter", {{"model", "/nonexistent/model.json"}}); },
+      [] {
+        (void)problem_registry().make("helicopter", {{"model", "/nonexistent/model.json"}});
+      },
       "/nonexistent/model.json");
 }
 

@@ -12,10 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/rng.hpp"
-#include "optbench/problems/helicopter/design.hpp"
-#include "optbench/problems/helicopter/problem.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/rng.hpp"
+#include "../../../problems/helicopter/design.hpp"
+#include "../../../problems/helicopter/problem.hpp"
 
 namespace optbench::reliability {
 namespace {

@@ -12,12 +12,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "optbench/control/controller_json.hpp"
-#include "optbench/control/controller_writers.hpp"
-#include "optbench/core/errors.hpp"
-#include "optbench/control/margins.hpp"
-#include "optbench/problems/lqi/lqi_problem.hpp"
-#include "optbench/problems/registry.hpp"
+#include "../../../control/controller_json.hpp"
+#include "../../../control/controller_writers.hpp"
+#include "../../../control/margins.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../problems/lqi/lqi_problem.hpp"
+#include "../../../problems/registry.hpp"
 #include "tests/support/checked_run.hpp"
 #include "tests/support/controller_formats.hpp"
 
@@ -28,9 +28,7 @@ using namespace optbench::lqi;
 using nlohmann::json;
 
 std::string source_dir() { return OPTBENCH_TEST_SOURCE_DIR; }
-std::string plant_path(const std::string& name) {
-  return source_dir() + "/models/plants/" + name;
-}
+std::string plant_path(const std::string& name) { return source_dir() + "/models/plants/" + name; }
 
 // x' = -a x + b u, y = x; groups q_x, q_int, r; one step of amplitude R.
 json first_order(double a, double b, double amplitude) {
@@ -75,8 +73,11 @@ TEST(LqiClosedForm, FirstOrderPlantMatchesAnalyticSums) {
   const LqiEvaluator input_evaluator(on_input);
   const int n = plant.samples;
   const double dt = plant.sample_time;
-  for (const auto& zs : {std::array<double, 3>{0.0, 0.0, 0.0}, {1.0, 0.5, -0.5},
-                         {2.0, 1.0, 0.0}, {1.5, 1.5, -1.0}, {0.5, -1.0, 0.3}}) {
+  for (const auto& zs : {std::array<double, 3>{0.0, 0.0, 0.0},
+                         {1.0, 0.5, -0.5},
+                         {2.0, 1.0, 0.0},
+                         {1.5, 1.5, -1.0},
+                         {0.5, -1.0, 0.3}}) {
     const double qx = std::pow(10.0, zs[0]), qi = std::pow(10.0, zs[1]), r = std::pow(10.0, zs[2]);
     const double alpha0 = b * std::sqrt(qi / r);
     const double alpha1 = std::sqrt(2.0 * alpha0 + a * a + qx * b * b / r);
@@ -136,8 +137,8 @@ TEST(LqiReference, MatchesIndependentScipyImplementation) {
 }
 
 TEST(LqiFastPath, AgreesWithSampleBySampleSimulation) {
-  for (const char* name : {"dc-motor-position.json", "inverted-pendulum-cart.json",
-                           "quadrotor-hover.json"}) {
+  for (const char* name :
+       {"dc-motor-position.json", "inverted-pendulum-cart.json", "quadrotor-hover.json"}) {
     const LqiPlant plant = load_plant_file(plant_path(name));
     const LqiProblem problem(plant);
     const Bounds b = problem.bounds();
@@ -245,12 +246,15 @@ TEST(LqiValidation, ErrorsNameTheJsonPath) {
     d[where] = value;
     return d;
   };
-  expect_error(with("/format"_json_pointer, "other"), "plant.format must be \"optbench-lqi-plant/1\", got \"other\"");
-  expect_error(with("/A"_json_pointer, json::array({json::array({1.0, 2.0})})), "plant.A[0]: expected a row of 1 numbers");
+  expect_error(with("/format"_json_pointer, "other"),
+               "plant.format must be \"optbench-lqi-plant/1\", got \"other\"");
+  expect_error(with("/A"_json_pointer, json::array({json::array({1.0, 2.0})})),
+               "plant.A[0]: expected a row of 1 numbers");
   expect_error(with("/A/0/0"_json_pointer, "x"), "plant.A[0][0] must be a number, got \"x\"");
   expect_error(with("/B"_json_pointer, json::array({json::array({1.0}), json::array({1.0})})),
                "plant.B: expected 1x1");
-  expect_error(with("/tracked/0"_json_pointer, "nope"), "plant.tracked[0]: unknown output \"nope\"");
+  expect_error(with("/tracked/0"_json_pointer, "nope"),
+               "plant.tracked[0]: unknown output \"nope\"");
   expect_error(with("/weights/groups/0/states/0"_json_pointer, "q"),
                "plant.weights.groups[0].states[0]: unknown state \"q\"");
   expect_error(with("/weights/groups/1/states/0"_json_pointer, "x"),
@@ -265,9 +269,11 @@ TEST(LqiValidation, ErrorsNameTheJsonPath) {
                "plant.experiments.duration: duration / sample_time");
   expect_error(with("/experiments/steps/0/amplitude"_json_pointer, 0.0),
                "plant.experiments.steps[0].amplitude: must not be 0");
-  expect_error(with("/fitness"_json_pointer, json{{"itae", -1.0}}), "plant.fitness.itae: must be >= 0, got -1.0");
+  expect_error(with("/fitness"_json_pointer, json{{"itae", -1.0}}),
+               "plant.fitness.itae: must be >= 0, got -1.0");
   expect_error(with("/colour"_json_pointer, "red"), "plant: unknown key 'colour'");
-  expect_error(with("/states"_json_pointer, json::array({"x", "x"})), "plant.states[1]: duplicate name \"x\"");
+  expect_error(with("/states"_json_pointer, json::array({"x", "x"})),
+               "plant.states[1]: duplicate name \"x\"");
   json two_tracked = good;
   two_tracked["outputs"] = {"y", "y2"};
   two_tracked["C"] = {{1.0}, {2.0}};
@@ -279,15 +285,16 @@ TEST(LqiValidation, ErrorsNameTheJsonPath) {
 }
 
 TEST(LqiPlantFile, RoundTripsThroughJson) {
-  for (const char* name : {"dc-motor-position.json", "inverted-pendulum-cart.json",
-                           "quadrotor-hover.json"}) {
+  for (const char* name :
+       {"dc-motor-position.json", "inverted-pendulum-cart.json", "quadrotor-hover.json"}) {
     const LqiPlant a = load_plant_file(plant_path(name));
     const LqiPlant b = plant_from_json(plant_to_json(a), "round trip");
     EXPECT_EQ(a.augmented_states, b.augmented_states);
     EXPECT_EQ(a.A, b.A);
     EXPECT_EQ(a.B, b.B);
     EXPECT_EQ(a.samples, b.samples);
-    const Eigen::VectorXd z = LqiProblem(a).bounds().lower * 0.3 + LqiProblem(a).bounds().upper * 0.7;
+    const Eigen::VectorXd z =
+        LqiProblem(a).bounds().lower * 0.3 + LqiProblem(a).bounds().upper * 0.7;
     EXPECT_EQ(LqiEvaluator(a).evaluate(z).f, LqiEvaluator(b).evaluate(z).f) << name;
   }
   EXPECT_THROW((void)load_plant_file(plant_path("no-such-plant.json")), ConfigError);
@@ -311,9 +318,9 @@ TEST(LqiPlantFile, DeepHugeAndDuplicateInputsAreConfigErrors) {
     return std::string("no error");
   };
   // 60,000 levels would overflow the stack of every recursive consumer.
-  const std::string deep = message_of(
-      write("deep.json", "{\"format\": \"optbench-lqi-plant/1\", \"states\": " +
-                             std::string(60000, '[') + std::string(60000, ']') + "}"));
+  const std::string deep =
+      message_of(write("deep.json", "{\"format\": \"optbench-lqi-plant/1\", \"states\": " +
+                                        std::string(60000, '[') + std::string(60000, ']') + "}"));
   EXPECT_NE(deep.find("nested deeper than 128"), std::string::npos) << deep;
   // /dev/zero has no end: the read stops at the size limit.
   const std::string zero = message_of("/dev/zero");
@@ -332,13 +339,14 @@ TEST(LqiPlantFile, DeepHugeAndDuplicateInputsAreConfigErrors) {
   json big_name = first_order(1.0, 1.0, 1.0);
   big_name["tracked"] = {std::string(1'000'000, 'y')};
   const std::string unknown_output = message_of(write("big-name.json", big_name.dump()));
-  EXPECT_NE(unknown_output.find("plant.tracked[0]: unknown output"), std::string::npos) << unknown_output.substr(0, 400);
+  EXPECT_NE(unknown_output.find("plant.tracked[0]: unknown output"), std::string::npos)
+      << unknown_output.substr(0, 400);
   EXPECT_LT(unknown_output.size(), 1000u);
 }
 
 TEST(LqiRegistry, MakesTheProblemFromOptions) {
-  const auto problem = problem_registry().make(
-      "lqi-tuning", json{{"plant", plant_path("quadrotor-hover.json")}});
+  const auto problem =
+      problem_registry().make("lqi-tuning", json{{"plant", plant_path("quadrotor-hover.json")}});
   EXPECT_EQ(problem->name(), "lqi-tuning");
   EXPECT_EQ(problem->dimension(), 7);
   EXPECT_EQ(problem->bounds().lower(5), -4.0);
@@ -352,8 +360,7 @@ TEST(LqiThreads, SameValueFromEveryThread) {
   const double expected = problem.evaluate(z);
   double values[4] = {};
   std::vector<std::thread> threads;
-  for (int t = 0; t < 4; ++t)
-    threads.emplace_back([&, t] { values[t] = problem.evaluate(z); });
+  for (int t = 0; t < 4; ++t) threads.emplace_back([&, t] { values[t] = problem.evaluate(z); });
   for (auto& th : threads) th.join();
   for (double v : values) EXPECT_EQ(v, expected);
 }
@@ -469,8 +476,8 @@ json mass_spring(const std::string& effort_on) {
 TEST(LqiEffort, IntegratingPlantsGiveTheSameFBitForBit) {
   // u_ss = 0 for the example plants (positions and angles), exactly: the
   // deviation effort is the old u'u effort to the last bit.
-  for (const char* file : {"dc-motor-position.json", "inverted-pendulum-cart.json",
-                           "quadrotor-hover.json"}) {
+  for (const char* file :
+       {"dc-motor-position.json", "inverted-pendulum-cart.json", "quadrotor-hover.json"}) {
     LqiPlant deviation = load_plant_file(plant_path(file));
     ASSERT_EQ(deviation.effort_on, EffortOn::deviation) << file;
     const auto u_ss = plant_steady_inputs(deviation);
@@ -536,12 +543,15 @@ TEST(LqiEffort, TheOptionAndTheFileFieldAreChecked) {
     (void)plant_from_json(bad, "spring");
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("plant.fitness.effort_on: must be"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plant.fitness.effort_on: must be"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("absolute"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(plant_from_json(plant_to_json(plant_from_json(mass_spring("input"), "s")), "s").effort_on,
-            EffortOn::input);
-  const json options = {{"plant", plant_path("dc-motor-position.json")}, {"effort_on", "sometimes"}};
+  EXPECT_EQ(
+      plant_from_json(plant_to_json(plant_from_json(mass_spring("input"), "s")), "s").effort_on,
+      EffortOn::input);
+  const json options = {{"plant", plant_path("dc-motor-position.json")},
+                        {"effort_on", "sometimes"}};
   try {
     (void)problem_registry().make("lqi-tuning", options);
     ADD_FAILURE() << "no error";
@@ -559,7 +569,8 @@ TEST(LqiRegistry, FilesTheListNamesExist) {
   const auto check = [&](const std::string& text, const std::string& where) {
     for (std::sregex_iterator it(text.begin(), text.end(), file), end; it != end; ++it) {
       ++named;
-      EXPECT_TRUE(std::filesystem::exists(source_dir() + "/" + it->str())) << where << ": " << it->str();
+      EXPECT_TRUE(std::filesystem::exists(source_dir() + "/" + it->str()))
+          << where << ": " << it->str();
     }
   };
   for (const auto& entry : problem_registry().entries()) {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/sysid/flight_record.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../problems/sysid/flight_record.hpp"
 
 using optbench::ConfigError;
 using namespace optbench::sysid;
@@ -37,18 +37,21 @@ std::string message_of(const std::string& text) {
 }  // namespace
 
 TEST(FlightRecord, ParsesCommentsHeaderAndRows) {
-  const auto r = parse_flight_record(std::string("# optbench-flight-record/1\n# a note\n").append(header).append(good_rows()), "f.csv");
+  const auto r = parse_flight_record(
+      std::string("# optbench-flight-record/1\n# a note\n").append(header).append(good_rows()),
+      "f.csv");
   EXPECT_EQ(r.samples(), 6);
   EXPECT_EQ(r.comments.size(), 2u);
-  EXPECT_DOUBLE_EQ(r.inputs(2, 0), 0.5);       // col
-  EXPECT_DOUBLE_EQ(r.outputs(2, mr), 12.5);     // r is the 13th value
+  EXPECT_DOUBLE_EQ(r.inputs(2, 0), 0.5);     // col
+  EXPECT_DOUBLE_EQ(r.outputs(2, mr), 12.5);  // r is the 13th value
   EXPECT_NEAR(r.uniform_step(), 0.02, 1e-12);
 }
 
 TEST(FlightRecord, RoundTripThroughFile) {
   auto r = parse_flight_record(header + good_rows(), "f.csv");
   r.outputs(3, mphi) = 0.1234567890123456789;
-  const auto path = (std::filesystem::temp_directory_path() / "optbench_sysid_roundtrip.csv").string();
+  const auto path =
+      (std::filesystem::temp_directory_path() / "optbench_sysid_roundtrip.csv").string();
   write_flight_record(r, path);
   const auto back = read_flight_record(path);
   EXPECT_EQ(back.outputs, r.outputs);
@@ -59,20 +62,23 @@ TEST(FlightRecord, RoundTripThroughFile) {
 
 TEST(FlightRecord, FaultsNameLineAndColumn) {
   // Line 3 is the second data row; "abc" starts at column 1 of the lat field.
-  std::string text = header + row(0.0) + "0.02,0.5,abc,2.5,3.5,4.5,5.5,6.5,7.5,8.5,9.5,10.5,11.5,12.5\n";
+  std::string text =
+      header + row(0.0) + "0.02,0.5,abc,2.5,3.5,4.5,5.5,6.5,7.5,8.5,9.5,10.5,11.5,12.5\n";
   EXPECT_NE(message_of(text).find("f.csv:3:10: lat = 'abc' is not a number"), std::string::npos)
       << message_of(text);
   text = header + row(0.0) + "0.02,1,2\n";
   EXPECT_NE(message_of(text).find("f.csv:3:1: row has 3 columns, expected 14"), std::string::npos)
       << message_of(text);
   text = header + row(0.0) + row(0.04) + row(0.04);
-  EXPECT_NE(message_of(text).find("f.csv:4:1: time = 0.040000 does not increase"), std::string::npos)
+  EXPECT_NE(message_of(text).find("f.csv:4:1: time = 0.040000 does not increase"),
+            std::string::npos)
       << message_of(text);
   text = header + row(0.0) + "0.02,0.5,1.5,2.5,3.5,inf,5.5,6.5,7.5,8.5,9.5,10.5,11.5,12.5\n";
   EXPECT_NE(message_of(text).find("f.csv:3:22: u = 'inf' is not finite"), std::string::npos)
       << message_of(text);
   text = header + row(0.0) + "0.02,0.5,1.5,2.5,3.5,nan,5.5,6.5,7.5,8.5,9.5,10.5,11.5,12.5\n";
-  EXPECT_NE(message_of(text).find("u = 'nan' is not finite"), std::string::npos) << message_of(text);
+  EXPECT_NE(message_of(text).find("u = 'nan' is not finite"), std::string::npos)
+      << message_of(text);
   text = std::string("time,col,lat,lon,ped,u,v,w,theta,phi,psi,p,q,r\n").append(good_rows());
   EXPECT_NE(message_of(text).find("f.csv:1:28: header column 9 is 'theta', expected 'phi'"),
             std::string::npos)
@@ -82,7 +88,8 @@ TEST(FlightRecord, FaultsNameLineAndColumn) {
 }
 
 TEST(FlightRecord, NonUniformStepRejectedForIdentification) {
-  auto r = parse_flight_record(header + row(0) + row(0.02) + row(0.04) + row(0.07) + row(0.09), "f.csv");
+  auto r =
+      parse_flight_record(header + row(0) + row(0.02) + row(0.04) + row(0.07) + row(0.09), "f.csv");
   EXPECT_THROW((void)r.uniform_step(), ConfigError);
 }
 
@@ -98,10 +105,12 @@ TEST(FlightRecord, MagicLineVersionIsChecked) {
     (void)parse_flight_record(head + header + good_rows(), "f.csv");
     ADD_FAILURE() << "accepted a record of format version 2";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("optbench-flight-record/1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("optbench-flight-record/1"), std::string::npos)
+        << e.what();
   }
-  EXPECT_THROW((void)parse_flight_record("# optbench-flight-recordX\n" + header + good_rows(), "f.csv"),
-               ConfigError);
+  EXPECT_THROW(
+      (void)parse_flight_record("# optbench-flight-recordX\n" + header + good_rows(), "f.csv"),
+      ConfigError);
 }
 }  // namespace optbench::sysid
 

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/core/optimizer.hpp"
-#include "optbench/optimizers/registry.hpp"
-#include "optbench/problems/registry.hpp"
-#include "optbench/problems/sysid/generator.hpp"
-#include "optbench/problems/sysid/identification.hpp"
-#include "optbench/problems/sysid/sysid_problem.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../core/optimizer.hpp"
+#include "../../../optimizers/registry.hpp"
+#include "../../../problems/registry.hpp"
+#include "../../../problems/sysid/generator.hpp"
+#include "../../../problems/sysid/identification.hpp"
+#include "../../../problems/sysid/sysid_problem.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -154,8 +154,8 @@ TEST(Identification, NoiseFreeDataGivesTrueParametersWithinOnePercent) {
   const auto truth = heli::mettler_r50();
   for (auto name : heli::parameter_names) {
     const double rel = (report.model.get(name) - truth.get(name)) / std::abs(truth.get(name));
-    EXPECT_LT(std::abs(rel), 0.01) << name << " identified " << report.model.get(name)
-                                   << " true " << truth.get(name);
+    EXPECT_LT(std::abs(rel), 0.01)
+        << name << " identified " << report.model.get(name) << " true " << truth.get(name);
   }
   // Validation on a record not used in the fit.
   GeneratorOptions g;
@@ -201,7 +201,8 @@ TEST(Validation, FigureTraceOnlyWhenAskedAndForTheFirstRecord) {
                               heli::mettler_r50());
   const Eigen::MatrixXd sim = attitude.predict(attitude.parameters_of(heli::mettler_r50()), 0);
   EXPECT_EQ(with[0].figure_trace.col(2), sim.col(1));
-  EXPECT_EQ(with[0].fits[0].fit_percent, nrmse_fit_percent(records[0].outputs.col(mphi), sim.col(1)));
+  EXPECT_EQ(with[0].fits[0].fit_percent,
+            nrmse_fit_percent(records[0].outputs.col(mphi), sim.col(1)));
 }
 
 // A stop request (the CLI's SIGINT/SIGTERM flag) ends validation, the

@@ -6,9 +6,9 @@
 #include <limits>
 #include <string>
 
-#include "optbench/problems/helicopter/model.hpp"
-#include "optbench/problems/sysid/report.hpp"
-#include "optbench/problems/sysid/submodel.hpp"
+#include "../../../problems/helicopter/model.hpp"
+#include "../../../problems/sysid/report.hpp"
+#include "../../../problems/sysid/submodel.hpp"
 
 using namespace optbench;
 using namespace optbench::sysid;
@@ -34,7 +34,8 @@ TEST(SysidReport, GenerateReportNamesFilesOptionsAndChannels) {
 }
 
 TEST(SysidReport, ParametersNotIdentifiedAreThoseOfNoStage) {
-  EXPECT_EQ(parameters_not_identified({SubModel::attitude, SubModel::velocity, SubModel::heave_yaw}), "");
+  EXPECT_EQ(
+      parameters_not_identified({SubModel::attitude, SubModel::velocity, SubModel::heave_yaw}), "");
   EXPECT_EQ(identified_model_notes("", "prior"), "all 25 parameters identified");
   const std::string rest = parameters_not_identified({SubModel::attitude});
   ASSERT_FALSE(rest.empty());
@@ -42,7 +43,8 @@ TEST(SysidReport, ParametersNotIdentifiedAreThoseOfNoStage) {
     EXPECT_EQ((" " + rest + " ").find(" " + std::string(name) + " "), std::string::npos) << name;
   for (auto name : submodel_parameters(SubModel::heave_yaw))
     EXPECT_NE((" " + rest + " ").find(" " + std::string(name) + " "), std::string::npos) << name;
-  EXPECT_EQ(identified_model_notes("Xu Zw", "R-50"), "taken from the prior model 'R-50', not identified: Xu Zw");
+  EXPECT_EQ(identified_model_notes("Xu Zw", "R-50"),
+            "taken from the prior model 'R-50', not identified: Xu Zw");
 }
 
 TEST(SysidReport, ParameterErrorsFindTheWorstParameter) {

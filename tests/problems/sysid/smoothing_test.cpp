@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "optbench/core/errors.hpp"
-#include "optbench/problems/sysid/smoothing.hpp"
+#include "../../../core/errors.hpp"
+#include "../../../problems/sysid/smoothing.hpp"
 
 using optbench::ConfigError;
 using optbench::sysid::smooth_five_point_cubic;
@@ -15,13 +15,13 @@ TEST(Smoothing, HandComputedImpulse) {
   // in the formula for that point, read off eq. (2) by hand.
   const std::vector<double> y = {0, 0, 1, 0, 0, 0, 0};
   const auto s = smooth_five_point_cubic(y);
-  EXPECT_DOUBLE_EQ(s[0], -6.0 / 70.0);   // row 1: -6 y_3
-  EXPECT_DOUBLE_EQ(s[1], 12.0 / 35.0);   // row 2: 12 y_3
-  EXPECT_DOUBLE_EQ(s[2], 17.0 / 35.0);   // interior i = 3: 17 y_i
-  EXPECT_DOUBLE_EQ(s[3], 12.0 / 35.0);   // i = 4: 12 y_{i-1}
-  EXPECT_DOUBLE_EQ(s[4], -3.0 / 35.0);   // i = 5: -3 y_{i-2}
-  EXPECT_DOUBLE_EQ(s[5], 2.0 / 35.0);    // row m-1 (m = 7, y_3 = y_{m-4}): 2 y_{m-4}
-  EXPECT_DOUBLE_EQ(s[6], -1.0 / 70.0);   // row m: -y_{m-4}
+  EXPECT_DOUBLE_EQ(s[0], -6.0 / 70.0);  // row 1: -6 y_3
+  EXPECT_DOUBLE_EQ(s[1], 12.0 / 35.0);  // row 2: 12 y_3
+  EXPECT_DOUBLE_EQ(s[2], 17.0 / 35.0);  // interior i = 3: 17 y_i
+  EXPECT_DOUBLE_EQ(s[3], 12.0 / 35.0);  // i = 4: 12 y_{i-1}
+  EXPECT_DOUBLE_EQ(s[4], -3.0 / 35.0);  // i = 5: -3 y_{i-2}
+  EXPECT_DOUBLE_EQ(s[5], 2.0 / 35.0);   // row m-1 (m = 7, y_3 = y_{m-4}): 2 y_{m-4}
+  EXPECT_DOUBLE_EQ(s[6], -1.0 / 70.0);  // row m: -y_{m-4}
 }
 
 TEST(Smoothing, HandComputedRamp) {
@@ -48,7 +48,8 @@ TEST(Smoothing, CubicUnchangedEverywhere) {
     y.push_back(1.5 - 2.0 * t + 0.75 * t * t - 0.125 * t * t * t);
   }
   const auto s = smooth_five_point_cubic(y, 3);
-  for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(s[i], y[i], 1e-12 * (1 + std::abs(y[i]))) << i;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    EXPECT_NEAR(s[i], y[i], 1e-12 * (1 + std::abs(y[i]))) << i;
 }
 
 TEST(Smoothing, QuarticIsChanged) {

@@ -3,13 +3,14 @@
 // Does TSan see oneTBB's synchronisation? Each parallel_for writes its own
 // slots, then the caller reads them: race-free by TBB's contract.
 #include <tbb/parallel_for.h>
-#include <vector>
 #include <cstdio>
+#include <vector>
 int main() {
   std::vector<double> v(100000, 0.0);
   for (int rep = 0; rep < 20; ++rep) {
     tbb::parallel_for(std::size_t{0}, v.size(), [&](std::size_t i) { v[i] += 1.0 * i; });
-    double s = 0; for (double x : v) s += x;
+    double s = 0;
+    for (double x : v) s += x;
     std::printf("%g\n", s);
   }
 }
