@@ -23,18 +23,22 @@
 #include "optimizer.hpp"
 #include "problem.hpp"
 #include "registry.hpp"
+#include "report_section.hpp"
 
 namespace optbench {
 
 // Bumped whenever a change to the contracts (Problem, Optimizer, Evaluator,
 // RegistryEntry, Parameters) changes their layout or virtual functions.
-inline constexpr std::uint32_t kPluginAbi = 1;
+inline constexpr std::uint32_t kPluginAbi = 2;
 
 // What the host offers a plugin while it registers.
 class PluginHost {
  public:
   virtual void add_optimizer(RegistryEntry<Optimizer> entry) = 0;
   virtual void add_problem(RegistryEntry<Problem> entry) = 0;
+  // A section of `optbench report` for the plugin's problems
+  // (core/report_section.hpp); its name must not be taken.
+  virtual void add_report_section(ReportSection section) = 0;
 
  protected:
   ~PluginHost() = default;

@@ -8,6 +8,7 @@
 #include "../core/plugin.hpp"
 #include "../optimizers/registry.hpp"
 #include "../problems/registry.hpp"
+#include "../problems/report_sections.hpp"
 #include "elf_check.hpp"
 
 namespace optbench {
@@ -43,6 +44,11 @@ class Host final : public PluginHost {
     const std::string name = entry.name;
     register_problem(std::move(entry));
     plugin_.problems.push_back(name);
+  }
+  void add_report_section(ReportSection section) override {
+    const std::string name = section.name;
+    register_report_section(std::move(section));
+    plugin_.report_sections.push_back(name);
   }
 
  private:

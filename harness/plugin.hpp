@@ -14,6 +14,7 @@ struct LoadedPlugin {
   std::filesystem::path path;  // canonical path of the library
   std::vector<std::string> optimizers;
   std::vector<std::string> problems;
+  std::vector<std::string> report_sections;
 };
 
 // Throws ConfigError naming `field` and the path when the file is missing, is

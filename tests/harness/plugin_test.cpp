@@ -3,6 +3,7 @@
 // file and a second registration of a name are ConfigErrors naming the field.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,9 +17,14 @@
 #include "../../core/optimizer.hpp"
 #include "../../core/plugin.hpp"
 #include "../../harness/plugin.hpp"
+#include "../../harness/report.hpp"
+#include "../../harness/suite.hpp"
 #include "../../optimizers/registry.hpp"
 #include "../../problems/registry.hpp"
+#include "../../problems/report_sections.hpp"
 #include "tests/support/config_error.hpp"
+#include "tests/support/quiet_suite.hpp"
+#include "tests/support/text_file.hpp"
 
 namespace optbench {
 namespace {
@@ -46,6 +52,31 @@ TEST(Plugins, EntriesJoinTheRegistriesAndRunDeterministically) {
     EXPECT_EQ(a.best_x, b.best_x) << name;
     EXPECT_TRUE(problem->bounds().contains(a.best_x)) << name;
   }
+}
+
+// A plugin's report section joins the report's sections and writes its
+// Markdown into report.md of a suite with the plugin's problem.
+TEST(Plugins, AReportSectionOfAPluginIsInTheReport) {
+  const LoadedPlugin& plugin = load_plugin(OPTBENCH_TEST_GOOD_PLUGIN, "--plugin");
+  EXPECT_EQ(plugin.report_sections, std::vector<std::string>{"test-plugin"});
+  const auto& sections = report_sections();
+  EXPECT_TRUE(std::any_of(sections.begin(), sections.end(),
+                          [](const ReportSection& s) { return s.name == "test-plugin"; }));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("optbench-plugin-report-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const Suite suite = parse_suite(nlohmann::json::parse(R"({
+    "name": "plugin-report", "master_seed": 1, "runs": 2, "budget": {"evaluations": 60},
+    "problems": [{"label": "shifted", "name": "test-plugin-sphere"}],
+    "optimizers": [{"name": "test-plugin-sampler"}, {"name": "de"}]})"));
+  testing::run_quiet_suite(suite, dir);
+  ReportOptions options;
+  options.plots = false;
+  const ReportOutcome outcome = write_report(dir, options);
+  const std::string markdown = testing::read_text(outcome.markdown);
+  EXPECT_NE(markdown.find("## From the test plugin"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("`shifted` is the plugin's problem."), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Plugins, AnotherAbiIsRefusedNamingBoth) {

@@ -1,5 +1,6 @@
-// A test plugin: one optimiser (uniform sampling, one batch per generation)
-// and one problem (a shifted sphere), registered through OPTBENCH_PLUGIN.
+// A test plugin: one optimiser (uniform sampling, one batch per generation),
+// one problem (a shifted sphere) and a report section that names the
+// plugin's problem where a report has it, registered through OPTBENCH_PLUGIN.
 #include <nlohmann/json.hpp>
 
 #include "../../../core/plugin.hpp"
@@ -45,4 +46,15 @@ OPTBENCH_PLUGIN("test-good", host) {
                     [](const nlohmann::json&) -> std::unique_ptr<optbench::Problem> {
                       return std::make_unique<ShiftedSphere>();
                     }});
+  optbench::ReportSection section;
+  section.name = "test-plugin";
+  section.best_design_summary = [](const nlohmann::json&) { return nlohmann::json(); };
+  section.markdown = [](const nlohmann::json& stats, const std::vector<std::string>&) {
+    for (const auto& p : stats.at("problems"))
+      if (p.value("name", std::string()) == "test-plugin-sphere")
+        return std::string("\n## From the test plugin\n\n`") + p.at("label").get<std::string>() +
+               "` is the plugin's problem.\n";
+    return std::string();
+  };
+  host.add_report_section(std::move(section));
 }
