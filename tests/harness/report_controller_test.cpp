@@ -21,6 +21,7 @@
 #include "../../harness/suite.hpp"
 #include "../../problems/control_report/controller_report.hpp"
 #include "tests/support/quiet_suite.hpp"
+#include "tests/support/source_dir.hpp"
 #include "tests/support/text_file.hpp"
 
 namespace optbench {
@@ -31,10 +32,7 @@ using nlohmann::json;
 
 using optbench::testing::read_text;
 
-fs::path source_dir() {
-  const char* dir = std::getenv("OPTBENCH_SOURCE_DIR");
-  return dir ? fs::path(dir) : fs::current_path();
-}
+using optbench::testing::source_dir;
 
 json named(const Eigen::MatrixXd& m, const std::string& row_prefix,
            const std::string& column_prefix) {

@@ -18,6 +18,7 @@
 #include "../../harness/suite.hpp"
 #include "../../problems/report_sections.hpp"
 #include "tests/support/quiet_suite.hpp"
+#include "tests/support/source_dir.hpp"
 #include "tests/support/text_file.hpp"
 
 namespace optbench {
@@ -27,10 +28,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using optbench::testing::read_text;
 
-fs::path source_dir() {
-  const char* dir = std::getenv("OPTBENCH_SOURCE_DIR");
-  return dir ? fs::path(dir) : fs::current_path();
-}
+using optbench::testing::source_dir;
 
 // A section that keeps the outcome of every described best design, lists
 // them in a CSV and says how many in its Markdown.
