@@ -108,7 +108,7 @@ json suite_schema() {
   // One of targets and target_precisions, at the top and in a problem.
   const json not_both = {{"not", {{"required", {"targets", "target_precisions"}}}}};
   json problems = entries_schema(problem_registry(), "options", problem_extra);
-  problems["items"]["allOf"] = {not_both};
+  problems["items"]["allOf"] = json::array({not_both});
   json properties{
       {"$schema", {{"type", "string"}}},
       {"_comment", json::object()},
@@ -148,7 +148,7 @@ json suite_schema() {
           {"type", "object"},
           {"required", {"name", "master_seed", "runs", "budget", "problems", "optimizers"}},
           {"properties", properties},
-          {"allOf", {not_both}},
+          {"allOf", json::array({not_both})},
           {"additionalProperties", false}};
 }
 
