@@ -208,7 +208,7 @@ TEST(ControllerExport, LowerGainMarginCrossingsMatchOctavesMargin) {
   // The baseline design z = [3 3 3 0 0 0 0 0]: only lower gain margins at
   // lat, lon and ped. GNU Octave's control package (`margin` of each loop
   // rebuilt from the export) puts their -180 deg crossings at 3.289, 2.771
-  // and 2.974 rad/s (issue 28); the export said 0 there.
+  // and 2.974 rad/s; the export must name the same crossings.
   Eigen::VectorXd z(8);
   z << 3, 3, 3, 0, 0, 0, 0, 0;
   const json c = controller_export(mettler_r50(), Weights::from_exponents(z));

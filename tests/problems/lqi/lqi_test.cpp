@@ -475,7 +475,7 @@ json mass_spring(const std::string& effort_on) {
 
 TEST(LqiEffort, IntegratingPlantsGiveTheSameFBitForBit) {
   // u_ss = 0 for the example plants (positions and angles), exactly: the
-  // deviation effort is the old u'u effort to the last bit.
+  // deviation effort equals the input effort (effort_on "input") to the last bit.
   for (const char* file :
        {"dc-motor-position.json", "inverted-pendulum-cart.json", "quadrotor-hover.json"}) {
     LqiPlant deviation = load_plant_file(plant_path(file));
